@@ -1,0 +1,18 @@
+# Stage 1: build the kernel with CMake, so the main job starts from a fresh clone.
+
+
+rule build_kernel:
+    input:
+        kernel_sources(),
+    output:
+        "build/bin/shearcell",
+    log:
+        "logs/build/kernel.log",
+    threads: workflow.cores
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    shell:
+        # Only the shearcell target: the kernel's unit tests are ctest's business, not the DAG's.
+        "(cmake -S . -B build -DCMAKE_BUILD_TYPE=Release"
+        " && cmake --build build -j{threads} --target shearcell) > {log} 2>&1"

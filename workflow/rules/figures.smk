@@ -1,0 +1,25 @@
+# Stage 4: one script per paper figure, reading study NetCDF files only.
+
+
+rule figure:
+    input:
+        unpack(figure_studies),
+        script=figure_script,
+    output:
+        pdf="results/figures/fig{n}.pdf",
+        png="results/figures/fig{n}.png",
+    params:
+        studies=figure_study_args,
+        options=lambda wildcards: json.dumps(config["figures"]),
+        stem=lambda wildcards, output: output.pdf[: -len(".pdf")],
+    log:
+        "logs/figures/fig{n}.log",
+    wildcard_constraints:
+        n=r"\d\d",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    shell:
+        "MPLBACKEND=Agg {PYTHON} {input.script} {params.studies}"
+        " --options '{params.options}' --out {params.stem} > {log} 2>&1"

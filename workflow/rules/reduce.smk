@@ -1,0 +1,36 @@
+# Stage 3: reduce each run to NetCDF, then gather each study's runs along its parameter.
+
+
+rule reduce_run:
+    input:
+        "results/runs/{run_id}/run.h5",
+    output:
+        "results/reduced/{run_id}.nc",
+    params:
+        reduce=config["reduce"],
+        profile=config["profile"],
+    log:
+        "logs/reduce/{run_id}.log",
+    threads: 1
+    resources:
+        mem_mb=config["resources"]["reduce_mem_mb"],
+        runtime=30,
+    script:
+        "../scripts/reduce_run.py"
+
+
+rule make_study:
+    input:
+        study_reduced,
+    output:
+        "results/studies/{study}.nc",
+    params:
+        study=study_description,
+    log:
+        "logs/studies/{study}.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/make_study.py"

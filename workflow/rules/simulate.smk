@@ -1,0 +1,36 @@
+# Stage 2: one kernel run per distinct resolved config.
+
+
+rule run_config:
+    output:
+        "results/runs/{run_id}/config.json",
+    params:
+        text=run_config_text,
+    log:
+        "logs/run_config/{run_id}.log",
+    resources:
+        mem_mb=100,
+        runtime=1,
+    run:
+        # The id is the hash of this text, so the file never changes for a given id.
+        Path(output[0]).write_text(params.text + "\n")
+        Path(log[0]).write_text(f"wrote {output[0]}\n")
+
+
+rule simulate:
+    input:
+        kernel=KERNEL_BIN,
+        config="results/runs/{run_id}/config.json",
+    output:
+        "results/runs/{run_id}/run.h5",
+    log:
+        "logs/simulate/{run_id}.log",
+    benchmark:
+        "results/benchmarks/simulate/{run_id}.tsv"
+    threads: 1
+    resources:
+        mem_mb=config["resources"]["simulate_mem_mb"],
+        runtime=run_runtime,
+    shell:
+        # The kernel's progress lines (stderr) are the log; stdout too, in case it says more.
+        "{input.kernel} run {input.config} -o {output} > {log} 2>&1"

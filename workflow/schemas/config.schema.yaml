@@ -1,0 +1,160 @@
+$schema: "http://json-schema.org/draft-07/schema#"
+title: shearcell workflow config (config/paper.yaml, config/smoke.yaml)
+description: >
+  Every key has a default and a description; unknown keys are refused
+  (additionalProperties false) so a typo stops the workflow before any job runs.
+type: object
+additionalProperties: false
+definitions:
+  schedule:
+    type: object
+    additionalProperties: false
+    description: how long a run shears and when it writes snapshots
+    properties:
+      shear_revolutions: {type: number, exclusiveMinimum: 0, description: "revolutions of the rotating ring", default: 2}
+      snapshots:
+        type: object
+        additionalProperties: false
+        description: snapshot schedule (s after the start of shear)
+        default: {}
+        properties:
+          start: {type: number, minimum: 0, description: "first snapshot (s)", default: 62.8}
+          interval: {type: number, exclusiveMinimum: 0, description: "snapshot interval (s)", default: 0.2}
+          count: {type: integer, minimum: 1, description: "number of snapshots", default: 300}
+      contacts: {type: boolean, description: "write contacts (needed for fabric, stress, forces)", default: false}
+  overrides:
+    type: object
+    description: >
+      kernel keys to change, as dotted paths into the kernel config (e.g. walls.inner.omega);
+      null removes a key. Each path must name a key of docs/config.md.
+    default: {}
+    propertyNames: {pattern: "^[a-z_]+(\\.[a-z_]+)*$"}
+  window:
+    type: object
+    additionalProperties: false
+    description: a set of snapshots, by time after the start of shear
+    properties:
+      start: {type: number, minimum: 0, description: "first snapshot time (s after shear start)", default: 62.8}
+      end: {type: [number, "null"], description: "end of the window (s, exclusive); null: up to the last snapshot", default: 122.8}
+      spacing: {type: number, exclusiveMinimum: 0, description: "use snapshots this far apart (s); must be a multiple of the run's snapshot interval", default: 0.2}
+  run:
+    type: object
+    additionalProperties: false
+    description: a named parameter set that studies start from
+    properties:
+      schedule: {type: string, description: "name of a schedule", default: short}
+      set: {$ref: "#/definitions/overrides"}
+  study:
+    type: object
+    additionalProperties: false
+    description: one study of the paper (a figure's runs)
+    properties:
+      figures: {type: array, items: {type: integer, minimum: 1, maximum: 21}, description: "paper figures drawn from this study", default: []}
+      description: {type: string, description: "what the study varies, in words", default: ""}
+      from: {type: string, description: "named run (key of runs) whose parameters the study starts from", default: base}
+      schedule: {type: [string, "null"], description: "schedule name; null: the named run's", default: null}
+      set: {$ref: "#/definitions/overrides"}
+      parameter:
+        type: object
+        additionalProperties: false
+        description: "the varied parameter; a study without values is a single-run study"
+        default: {}
+        properties:
+          name: {type: string, description: "dim name in the study file", default: value}
+          units: {type: string, description: "CF units", default: "1"}
+          long_name: {type: string, description: "long name for axes", default: ""}
+          keys: {type: array, items: {type: string}, description: "dotted kernel keys that receive the value", default: []}
+          values: {type: array, items: {type: number}, description: "values of the study", default: []}
+          cases:
+            type: array
+            description: "per-value exceptions: extra overrides applied when the value equals `value`"
+            default: []
+            items:
+              type: object
+              additionalProperties: false
+              properties:
+                value: {type: number, description: "the value this case applies to", default: 0}
+                set: {$ref: "#/definitions/overrides"}
+properties:
+  profile: {type: string, description: "name of this config (paper, smoke); written into every reduced file", default: paper}
+  kernel:
+    $ref: "kernel.schema.yaml"
+    description: "Table II: the kernel config every run starts from (docs/config.md)"
+    default: {}
+  schedules:
+    type: object
+    description: "named schedules (short: non-reference runs; long: the reference run)"
+    additionalProperties: {$ref: "#/definitions/schedule"}
+    default:
+      short: {shear_revolutions: 2, snapshots: {start: 62.8, interval: 0.2, count: 300}, contacts: false}
+  runs:
+    type: object
+    description: "named parameter sets (base, reference); a study point whose physics equals a named run's is that run"
+    additionalProperties: {$ref: "#/definitions/run"}
+    default:
+      base: {schedule: short, set: {}}
+  studies:
+    type: object
+    description: "the paper's studies, keyed by the name of their study file"
+    additionalProperties: {$ref: "#/definitions/study"}
+    default: {}
+  reduce:
+    type: object
+    additionalProperties: false
+    description: "averaging windows and bins of the reduction (paper values as defaults)"
+    default: {}
+    properties:
+      kinematics:
+        allOf: [{$ref: "#/definitions/window"}]
+        description: "snapshots for profiles, rms, pdfs, phi (paper: 300 at 0.2 s in revolution 2)"
+        default: {}
+      fabric:
+        allOf: [{$ref: "#/definitions/window"}]
+        description: "snapshots for the fabric tensor (paper: 1500 at 0.2 s, revolutions 2-6)"
+        default: {start: 62.8, end: null, spacing: 0.2}
+      forces:
+        allOf: [{$ref: "#/definitions/window"}]
+        description: "snapshots for the force pdf (paper: 600 in one revolution)"
+        default: {start: 62.8, end: 122.8, spacing: 0.1}
+      steady:
+        allOf: [{$ref: "#/definitions/window"}]
+        description: "snapshots split into blocks for vt_block (steady-state check)"
+        default: {start: 62.8, end: null, spacing: 0.2}
+      steady_blocks: {type: integer, minimum: 1, description: "number of blocks for vt_block", default: 5}
+      error_blocks: {type: integer, minimum: 2, description: "blocks of the kinematics window for vt_mean_err", default: 10}
+      profile_positions: {type: integer, minimum: 2, description: "number of radial positions n' (paper: 50)", default: 50}
+      profile_window: {type: number, exclusiveMinimum: 0, description: "radial window width Delta r (m) (paper: 1.5 mm)", default: 1.5e-3}
+      pdf_r: {type: array, items: {type: number}, description: "normalised radii of the distributions", default: [1, 4, 10]}
+      pdf_width: {type: number, exclusiveMinimum: 0, description: "ring width of the distributions (in d_small)", default: 0.5}
+      pdf_bins: {type: integer, minimum: 2, description: "bins of each distribution", default: 60}
+      phi_bin: {type: number, exclusiveMinimum: 0, description: "radial bin width of phi(r) (in d_small)", default: 0.05}
+      phi_running: {type: number, exclusiveMinimum: 0, description: "running-average width of phi(r) (in d_small)", default: 1.0}
+      fabric_rings: {type: array, items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}, description: "normalised radial rings of the fabric histograms", default: [[0, 6.6], [6.6, 13.2], [13.2, 20]]}
+      fabric_bins: {type: integer, minimum: 2, description: "angle bins over (-90, 90] degrees", default: 36}
+      fabric_partners: {enum: [all, disks], description: "contacts counted in the fabric tensor: all (walls and bumps too) or disk-disk only", default: all}
+      force_bins: {type: integer, minimum: 2, description: "log bins of p(f/<f>)", default: 40}
+      force_range: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "range of f/<f> for the log bins", default: [1.0e-3, 20]}
+      force_tail_from: {type: number, exclusiveMinimum: 0, description: "f/<f> above which the tail is fitted", default: 1.0}
+      stress_snapshot: {type: number, minimum: 0, description: "time (s after shear start) of the Fig. 19 snapshot; the nearest contact snapshot is used", default: 62.8}
+  figures:
+    type: object
+    additionalProperties: false
+    description: "per-figure options passed to figures/figNN_*.py"
+    default: {}
+    properties:
+      fig16_phi: {type: array, items: {type: number}, description: "the three phi values of Fig. 16", default: [0.793, 0.811, 0.824]}
+  resources:
+    type: object
+    additionalProperties: false
+    description: "resources per job"
+    default: {}
+    properties:
+      simulate_mem_mb: {type: integer, minimum: 1, description: "memory of a simulation (MB)", default: 2000}
+      simulate_runtime_min: {type: object, additionalProperties: {type: integer}, description: "runtime (minutes) per schedule name", default: {short: 120, long: 480}}
+      reduce_mem_mb: {type: integer, minimum: 1, description: "memory of a reduction (MB)", default: 4000}
+  kernel_bin:
+    type: string
+    description: >
+      the kernel executable. The default is built by the workflow's build rule; any other
+      path is used as it is (tests/fake_kernel.py stands in for it in the workflow tests)
+    default: build/bin/shearcell
