@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.18)
+project(shearcell VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# -ffp-contract=off: results must not depend on whether the compiler fuses a*b+c.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=x86-64-v2 -fno-math-errno -ffp-contract=off")
+add_compile_options(-Wall -Wextra)
+
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+set(VERSION_CPP ${CMAKE_BINARY_DIR}/generated/version.cpp)
+add_custom_target(git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${VERSION_CPP} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${VERSION_CPP})
+
+add_library(shearcell_core STATIC
+  kernel/src/config.cpp
+  kernel/src/json_reader.cpp
+  kernel/src/derived.cpp
+  kernel/src/walls.cpp
+  kernel/src/neighbor.cpp
+  kernel/src/scene.cpp
+  kernel/src/stepper.cpp
+  kernel/src/simulation.cpp
+  kernel/src/h5md_writer.cpp
+  kernel/src/bench.cpp
+  ${VERSION_CPP})
+add_dependencies(shearcell_core git_revision)
+target_include_directories(shearcell_core PUBLIC kernel/src ${HDF5_INCLUDE_DIRS})
+target_link_libraries(shearcell_core PUBLIC ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json Eigen3::Eigen)
+
+add_executable(shearcell kernel/src/main.cpp)
+target_link_libraries(shearcell PRIVATE shearcell_core)
+
+option(SHEARCELL_TESTS "Build the kernel's unit tests" ON)
+if(SHEARCELL_TESTS)
+  enable_testing()
+  add_subdirectory(kernel/tests)
+endif()

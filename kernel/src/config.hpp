@@ -1,0 +1,100 @@
+// The resolved run configuration: every default filled in, every value checked.
+// Parsing and validation live in config.cpp; the key-by-key reference is docs/config.md.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "contact_law.hpp"
+
+namespace shearcell {
+
+// Bad input: the message starts with the offending key.
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class Scene { Couette, Particles };
+enum class Integrator { Verlet, Gear, Euler };
+enum class MassModel { Weight, Density };
+
+struct Species {
+  std::string name;
+  double diameter;
+  double weight;
+  int count;
+};
+
+struct RingConfig {
+  double radius;
+  double omega;
+  double bump_radius = 1e-3;
+  double bump_spacing = 5e-3;
+  double bump_offset = 0.0;
+};
+
+struct ParticleSpec {
+  double x, y, vx = 0, vy = 0, spin = 0, radius, mass = 0;  // mass 0: from the mass model
+  int species = 0;
+};
+
+struct Config {
+  Scene scene = Scene::Couette;
+  std::uint64_t seed = 1;
+  std::vector<Species> species;
+  MassModel mass_model = MassModel::Weight;
+  double density = 1060, height = 0.006, gravity = 9.81;
+
+  NormalLaw normal_law = NormalLaw::Paper;
+  TangentialLaw tangential_law = TangentialLaw::Regularized;
+  ContactParams law;          // k_t filled from alpha
+  double alpha = 0.5;
+  double e_n_requested = -1;  // < 0: gamma_n given
+  double mu_disk = 0.44, mu_wall = 0.44, mu_bump = 0.44;
+
+  double mu_bottom = 0.0, v_reg = 1e-5;
+
+  bool walls_enabled = true;
+  RingConfig inner{0.1032, 0.1}, outer{0.2524, 0.0};
+
+  double lattice_spacing = 0;  // resolved: largest diameter by default
+  double initial_speed = 0.01;
+  double phi = -1;             // < 0: counts given
+  std::string phi_definition = "paper";
+
+  double compression_rate = 0.01, relax_time = 2.0;
+  double shear_time = 0;       // resolved from revolutions if not given
+  double shear_revolutions = 2;
+
+  double dt = 0;               // resolved
+  double tc_over_dt = 60;
+  Integrator integrator = Integrator::Verlet;
+  double skin = 0;             // resolved: 0.1 d_small
+  double max_overlap_fraction = 0.5;
+
+  double snap_start = 62.8, snap_interval = 0.2;
+  int snap_count = 300;
+  bool write_contacts = false;
+  double observables_interval = 0.5;
+  double checkpoint_interval = 30;
+  double progress_interval = 10;
+  std::string author = "shearcell";
+
+  std::vector<ParticleSpec> particles;
+
+  // Derived, for metadata.
+  nlohmann::json derived;
+  nlohmann::json resolved;  // the config as JSON with every default
+};
+
+// Parses and validates; throws ConfigError naming the key.
+Config parse_config(const nlohmann::json& j);
+Config load_config(const std::string& path);
+
+double small_diameter(const Config& c);
+double mass_of(const Config& c, int species, double radius);
+
+}  // namespace shearcell

@@ -1,0 +1,155 @@
+// Time integrators. Each step is  pre -> forces -> post -> (record) -> advance, so that a
+// snapshot taken after `post` sees positions and full-step velocities of the same time.
+//
+//  Verlet (the paper's): velocity Verlet folded into one pass. The stored velocity is the
+//    half-step one, v(t - dt/2); forces see it, the output adds dt/2 a(t), and `advance`
+//    does the kick to v(t + dt/2) and the drift to x(t + dt) in one loop.
+//  Euler: symplectic Euler, v += dt a(x, v); x += dt v (first order in the velocities).
+//  Gear: 5-value Gear predictor-corrector for second-order equations, corrector constants
+//    for velocity-dependent forces (3/16, 251/360, 1, 11/18, 1/6).
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "world.hpp"
+
+namespace shearcell {
+
+struct VerletIntegrator {
+  static constexpr const char* name = "verlet";
+  void init(World& w) {  // forces at t = 0 already computed: v(0) -> v(-dt/2)
+    kick(w, -0.5);
+  }
+  void pre(World&) {}
+  void post(World&) {}
+  double out_v(const World& w, std::size_t i, int c) const {
+    const double* v = c == 0 ? w.d.vx.data() : w.d.vy.data();
+    const double* f = c == 0 ? w.d.fx.data() : w.d.fy.data();
+    return v[i] + 0.5 * w.dt * f[i] * w.d.inv_mass[i];
+  }
+  double out_w(const World& w, std::size_t i) const {
+    return w.d.w[i] + 0.5 * w.dt * w.d.tq[i] * w.d.inv_inertia[i];
+  }
+  void advance(World& w) {
+    Disks& d = w.d;
+    const double dt = w.dt;
+    double* __restrict x = d.x.data();
+    double* __restrict y = d.y.data();
+    double* __restrict vx = d.vx.data();
+    double* __restrict vy = d.vy.data();
+    double* __restrict om = d.w.data();
+    const double* __restrict fx = d.fx.data();
+    const double* __restrict fy = d.fy.data();
+    const double* __restrict tq = d.tq.data();
+    const double* __restrict im = d.inv_mass.data();
+    const double* __restrict ii = d.inv_inertia.data();
+    double vmax2 = 0;
+    for (std::size_t i = 0; i < d.n; ++i) {
+      const double ux = vx[i] + dt * fx[i] * im[i], uy = vy[i] + dt * fy[i] * im[i];
+      vx[i] = ux;
+      vy[i] = uy;
+      om[i] += dt * tq[i] * ii[i];
+      x[i] += dt * ux;
+      y[i] += dt * uy;
+      vmax2 = std::max(vmax2, ux * ux + uy * uy);
+    }
+    w.search.add_disk_motion(std::sqrt(vmax2) * dt);
+  }
+  void kick(World& w, double frac) {
+    Disks& d = w.d;
+    for (std::size_t i = 0; i < d.n; ++i) {
+      d.vx[i] += frac * w.dt * d.fx[i] * d.inv_mass[i];
+      d.vy[i] += frac * w.dt * d.fy[i] * d.inv_mass[i];
+      d.w[i] += frac * w.dt * d.tq[i] * d.inv_inertia[i];
+    }
+  }
+  std::vector<double> state() const { return {}; }
+  void restore(const std::vector<double>&) {}
+};
+
+struct EulerIntegrator {
+  static constexpr const char* name = "euler";
+  void init(World&) {}
+  void pre(World&) {}
+  void post(World&) {}
+  double out_v(const World& w, std::size_t i, int c) const { return c == 0 ? w.d.vx[i] : w.d.vy[i]; }
+  double out_w(const World& w, std::size_t i) const { return w.d.w[i]; }
+  void advance(World& w) { verlet_.advance(w); }  // the same kick-drift pass
+  std::vector<double> state() const { return {}; }
+  void restore(const std::vector<double>&) {}
+  VerletIntegrator verlet_;
+};
+
+struct GearIntegrator {
+  static constexpr const char* name = "gear";
+  // Higher derivatives, scaled: q2 = a, q3 = da/dt, q4 = d2a/dt2 for x, y and the spin.
+  std::vector<double> ax, ay, aw, bx, by, bw, cx, cy, cw;
+  void init(World& w) {
+    const std::size_t n = w.d.n;
+    for (auto* v : {&ax, &ay, &aw, &bx, &by, &bw, &cx, &cy, &cw}) v->assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      ax[i] = w.d.fx[i] * w.d.inv_mass[i];
+      ay[i] = w.d.fy[i] * w.d.inv_mass[i];
+      aw[i] = w.d.tq[i] * w.d.inv_inertia[i];
+    }
+  }
+  void pre(World& w) {
+    Disks& d = w.d;
+    const double h = w.dt, h2 = h * h / 2, h3 = h * h * h / 6, h4 = h * h * h * h / 24;
+    double vmax2 = 0;
+    for (std::size_t i = 0; i < d.n; ++i) {
+      d.x[i] += h * d.vx[i] + h2 * ax[i] + h3 * bx[i] + h4 * cx[i];
+      d.y[i] += h * d.vy[i] + h2 * ay[i] + h3 * by[i] + h4 * cy[i];
+      d.vx[i] += h * ax[i] + h2 * bx[i] + h3 * cx[i];
+      d.vy[i] += h * ay[i] + h2 * by[i] + h3 * cy[i];
+      d.w[i] += h * aw[i] + h2 * bw[i] + h3 * cw[i];
+      ax[i] += h * bx[i] + h2 * cx[i];
+      ay[i] += h * by[i] + h2 * cy[i];
+      aw[i] += h * bw[i] + h2 * cw[i];
+      bx[i] += h * cx[i];
+      by[i] += h * cy[i];
+      bw[i] += h * cw[i];
+      vmax2 = std::max(vmax2, d.vx[i] * d.vx[i] + d.vy[i] * d.vy[i]);
+    }
+    w.search.add_disk_motion(std::sqrt(vmax2) * h);
+  }
+  void post(World& w) {
+    Disks& d = w.d;
+    const double h = w.dt, s = h * h / 2;
+    const double k0 = 3.0 / 16 * s, k1 = 251.0 / 360 * s / h, k3 = 11.0 / 18 * s * 6 / (h * h * h),
+                 k4 = 1.0 / 6 * s * 24 / (h * h * h * h);
+    auto fix = [&](double& q0, double& q1, double& a, double& b, double& c, double anew, bool pos) {
+      const double e = anew - a;
+      if (pos) q0 += k0 * e;
+      q1 += k1 * e;
+      a = anew;
+      b += k3 * e;
+      c += k4 * e;
+    };
+    double unused = 0;
+    for (std::size_t i = 0; i < d.n; ++i) {
+      fix(d.x[i], d.vx[i], ax[i], bx[i], cx[i], d.fx[i] * d.inv_mass[i], true);
+      fix(d.y[i], d.vy[i], ay[i], by[i], cy[i], d.fy[i] * d.inv_mass[i], true);
+      fix(unused, d.w[i], aw[i], bw[i], cw[i], d.tq[i] * d.inv_inertia[i], false);
+    }
+  }
+  double out_v(const World& w, std::size_t i, int c) const { return c == 0 ? w.d.vx[i] : w.d.vy[i]; }
+  double out_w(const World& w, std::size_t i) const { return w.d.w[i]; }
+  void advance(World&) {}
+  std::vector<double> state() const {
+    std::vector<double> s;
+    for (const auto* v : {&ax, &ay, &aw, &bx, &by, &bw, &cx, &cy, &cw}) s.insert(s.end(), v->begin(), v->end());
+    return s;
+  }
+  void restore(const std::vector<double>& s) {
+    const std::size_t n = s.size() / 9;
+    std::size_t k = 0;
+    for (auto* v : {&ax, &ay, &aw, &bx, &by, &bw, &cx, &cy, &cw}) {
+      v->assign(s.begin() + k, s.begin() + k + n);
+      k += n;
+    }
+  }
+};
+
+}  // namespace shearcell

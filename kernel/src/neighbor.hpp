@@ -1,0 +1,71 @@
+// Neighbour search: a cell grid and a Verlet table with skin. Disk pairs are stored once
+// (half table, i < j, CSR by i); disk-bump pairs and the disks near each smooth ring in
+// lists of their own, so the force loops need no type test per contact. The table is
+// rebuilt only when the displacement bound since the last build exceeds the skin.
+// Tangential-spring history lives beside each entry and is carried over on rebuild;
+// it is allocated only when the contact law keeps history.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "state.hpp"
+#include "walls.hpp"
+
+namespace shearcell {
+
+struct NeighborTable {
+  // Disk-disk half table.
+  std::vector<std::int32_t> start, nbr;
+  std::vector<double> hist;
+  // Disk-bump table (CSR by disk).
+  std::vector<std::int32_t> bstart, bnbr;
+  std::vector<double> bhist;
+  // Disks near the smooth inner / outer cylinder.
+  std::vector<std::int32_t> win, wout;
+  std::vector<double> win_hist, wout_hist;
+};
+
+class NeighborSearch {
+ public:
+  NeighborSearch() = default;
+  // extent: half side of the square holding every particle; rmax: largest radius.
+  void setup(std::size_t n_disks, std::size_t n_bumps, double extent, double rmax, double skin,
+             bool keep_history, bool walls);
+
+  // Rebuilds `table` for the current positions, carrying spring history over.
+  void build(const Disks& d, const Bumps& b, const Ring& in, const Ring& out, NeighborTable& table);
+
+  // Displacement bookkeeping, fed by the integrator (largest speed of the step) and the rings.
+  void add_disk_motion(double distance) { disk_disp_ += distance; }
+  bool needs_rebuild(const Ring& in, const Ring& out) const;
+
+  double skin() const { return skin_; }
+  long builds() const { return builds_; }
+  // State that a checkpoint must carry for an exact resume.
+  struct Bookkeeping {
+    double disk_disp, in_angle, in_radius, out_angle, out_radius;
+    long builds;
+  };
+  Bookkeeping bookkeeping() const;
+  void restore(const Bookkeeping& b);
+  // Capacity so that rebuilds inside the time loop do not allocate.
+  void reserve(NeighborTable& t) const;
+
+ private:
+  void bin(const std::vector<double>& x, const std::vector<double>& y, std::size_t n,
+           std::vector<std::int32_t>& cstart, std::vector<std::int32_t>& items);
+  int cell_of(double x, double y) const;
+  void remember_rings(const Ring& in, const Ring& out);
+
+  std::size_t n_disks_ = 0, n_bumps_ = 0;
+  double origin_ = 0, cell_ = 1, skin_ = 0;
+  int nc_ = 1;
+  bool keep_history_ = false, walls_ = false;
+  std::vector<std::int32_t> cstart_, citems_, bcstart_, bcitems_, tmp_cell_;
+  NeighborTable old_;
+  double disk_disp_ = 0;
+  double in_angle_ = 0, in_radius_ = 0, out_angle_ = 0, out_radius_ = 0;
+  long builds_ = 0;
+};
+
+}  // namespace shearcell

@@ -1,0 +1,52 @@
+// A whole run: scene, time loop with its event schedule (snapshots, observables,
+// checkpoints, progress), and the final H5MD file.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "output.hpp"
+#include "scene.hpp"
+#include "stepper.hpp"
+#include "world.hpp"
+
+namespace shearcell {
+
+struct RunOptions {
+  std::string out_path;
+  bool resume = false;
+  double stop_at = -1;  // simulated time at which to act as if interrupted (tests)
+  bool progress = true;
+};
+
+enum ExitCode { kOk = 0, kBadInput = 2, kUnstable = 3, kInterrupted = 130 };
+
+class Simulation {
+ public:
+  explicit Simulation(Config c);
+  // Runs to the end (or to an interruption); returns the exit code. Throws UnstableError.
+  int run(const RunOptions& o);
+
+  // For the benchmark: step without recording.
+  void init();
+  void advance(long steps);
+  World& world() { return w_; }
+  const Schedule& schedule() const { return s_; }
+  long total_steps() const;
+
+ private:
+  void record(bool snapshot, bool observable);
+  void write_checkpoint(const std::string& out);
+  void read_checkpoint(const std::string& out);
+
+  World w_;
+  Schedule s_;
+  std::unique_ptr<Stepper> stepper_;
+  OutputBuffers out_;
+  Recorder rec_;
+  std::size_t flushed_snaps_ = 0, flushed_obs_ = 0;
+  std::uint64_t data_len_ = 0;
+};
+
+std::string git_revision();
+
+}  // namespace shearcell

@@ -1,0 +1,137 @@
+#include "stepper.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "forces.hpp"
+#include "integrators.hpp"
+
+namespace shearcell {
+
+namespace {
+
+[[noreturn]] void unstable(const World& w) {
+  // Slow path: find the worst disk to name it.
+  std::size_t worst = 0;
+  double bad = -1;
+  for (std::size_t i = 0; i < w.d.n; ++i) {
+    if (!std::isfinite(w.d.x[i] + w.d.y[i] + w.d.vx[i] + w.d.vy[i] + w.d.fx[i] + w.d.fy[i])) {
+      worst = i;
+      bad = INFINITY;
+      break;
+    }
+  }
+  std::ostringstream m;
+  m.precision(6);
+  if (bad == INFINITY) {
+    m << "unstable at t = " << w.t << " s: disk " << worst << " has a non-finite position, velocity or force";
+  } else {
+    const NeighborTable& t = w.table;
+    double worst_delta = 0;
+    std::size_t wi = 0;
+    long wj = -1;
+    for (std::size_t i = 0; i < w.d.n; ++i)
+      for (std::int32_t k = t.start[i]; k < t.start[i + 1]; ++k) {
+        const std::int32_t j = t.nbr[k];
+        const double delta = w.d.radius[i] + w.d.radius[j] - std::hypot(w.d.x[j] - w.d.x[i], w.d.y[j] - w.d.y[i]);
+        if (delta > worst_delta) worst_delta = delta, wi = i, wj = j;
+      }
+    m << "unstable at t = " << w.t << " s: overlap " << w.max_delta << " m exceeds "
+      << w.cfg.max_overlap_fraction << " of the smallest radius (" << w.min_radius << " m)";
+    if (wj >= 0) m << "; largest disk-disk overlap between disks " << wi << " and " << wj;
+    else m << " at a wall contact";
+    m << " (reduce numerics.dt or the ring speed)";
+  }
+  throw UnstableError(m.str());
+}
+
+template <class Integ, NormalLaw NL, TangentialLaw TL, bool BF>
+class StepperImpl final : public Stepper {
+ public:
+  void init(World& w, const Schedule& s) override {
+    set_rings(w, s, w.t);
+    w.search.build(w.d, w.b, w.inner, w.outer, w.table);
+    compute_forces<NL, TL, BF, false>(w, nullptr);
+    integ_.init(w);
+  }
+
+  void steps(World& w, const Schedule& s, long n) override {
+    for (long k = 0; k < n; ++k) {
+      advance_forces<false>(w, s, nullptr);
+      integ_.advance(w);
+      tick(w);
+    }
+    check_finite(w);
+  }
+
+  void begin_recorded(World& w, const Schedule& s, Recorder& rec) override {
+    advance_forces<true>(w, s, &rec);
+  }
+  void finish_recorded(World& w) override {
+    integ_.advance(w);
+    tick(w);
+  }
+
+  double out_vx(const World& w, std::size_t i) const override { return integ_.out_v(w, i, 0); }
+  double out_vy(const World& w, std::size_t i) const override { return integ_.out_v(w, i, 1); }
+  double out_w(const World& w, std::size_t i) const override { return integ_.out_w(w, i); }
+  std::vector<double> integrator_state() const override { return integ_.state(); }
+  void restore_integrator(const std::vector<double>& s) override { integ_.restore(s); }
+
+ private:
+  template <bool REC>
+  void advance_forces(World& w, const Schedule& s, Recorder* rec) {
+    set_rings(w, s, w.t);
+    integ_.pre(w);
+    if (w.search.needs_rebuild(w.inner, w.outer)) w.search.build(w.d, w.b, w.inner, w.outer, w.table);
+    compute_forces<NL, TL, BF, REC>(w, rec);
+    if (w.max_delta > w.cfg.max_overlap_fraction * w.min_radius) unstable(w);
+    integ_.post(w);
+  }
+  static void tick(World& w) {
+    ++w.step;
+    w.t = static_cast<double>(w.step) * w.dt;
+  }
+  static void check_finite(const World& w) {
+    double s = 0;
+    for (std::size_t i = 0; i < w.d.n; ++i) s += w.d.x[i] + w.d.vx[i];
+    if (!std::isfinite(s)) unstable(w);
+  }
+  Integ integ_;
+};
+
+template <class Integ, NormalLaw NL, TangentialLaw TL>
+std::unique_ptr<Stepper> with_friction(const Config& c) {
+  if (c.mu_bottom > 0) return std::make_unique<StepperImpl<Integ, NL, TL, true>>();
+  return std::make_unique<StepperImpl<Integ, NL, TL, false>>();
+}
+
+template <class Integ, NormalLaw NL>
+std::unique_ptr<Stepper> with_tangential(const Config& c) {
+  switch (c.tangential_law) {
+    case TangentialLaw::None: return with_friction<Integ, NL, TangentialLaw::None>(c);
+    case TangentialLaw::Regularized: return with_friction<Integ, NL, TangentialLaw::Regularized>(c);
+    case TangentialLaw::Coulomb: return with_friction<Integ, NL, TangentialLaw::Coulomb>(c);
+    case TangentialLaw::Spring: return with_friction<Integ, NL, TangentialLaw::Spring>(c);
+  }
+  return nullptr;
+}
+
+template <class Integ>
+std::unique_ptr<Stepper> with_normal(const Config& c) {
+  if (c.normal_law == NormalLaw::Paper) return with_tangential<Integ, NormalLaw::Paper>(c);
+  return with_tangential<Integ, NormalLaw::Clamp>(c);
+}
+
+}  // namespace
+
+std::unique_ptr<Stepper> make_stepper(const Config& c) {
+  switch (c.integrator) {
+    case Integrator::Verlet: return with_normal<VerletIntegrator>(c);
+    case Integrator::Euler: return with_normal<EulerIntegrator>(c);
+    case Integrator::Gear: return with_normal<GearIntegrator>(c);
+  }
+  return nullptr;
+}
+
+}  // namespace shearcell

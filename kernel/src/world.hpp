@@ -1,0 +1,51 @@
+// Everything a time step reads and writes: disks, rings and their bumps, the neighbour
+// table, and the clock. Built by a scene (scene.hpp), advanced by the stepper (stepper.hpp).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "config.hpp"
+#include "neighbor.hpp"
+#include "state.hpp"
+#include "walls.hpp"
+
+namespace shearcell {
+
+// Contact partner kinds, as written to /contacts/partner_kind.
+enum PartnerKind : std::int8_t { kDisk = 0, kInnerWall = 1, kOuterWall = 2, kInnerBump = 3, kOuterBump = 4 };
+
+struct ContactRow {
+  std::int32_t i, j;
+  std::int8_t kind;
+  float nx, ny, fn, ft;
+};
+
+// What a recording step gathers besides the forces: only the steps that write a snapshot
+// or an observable pay for it.
+struct Recorder {
+  bool want_contacts = false;
+  std::vector<ContactRow> rows;
+  double torque_inner = 0, torque_outer = 0, elastic_energy = 0, max_overlap = 0;
+  long n_contacts = 0;
+  void reset() {
+    rows.clear();
+    torque_inner = torque_outer = elastic_energy = max_overlap = 0;
+    n_contacts = 0;
+  }
+};
+
+struct World {
+  Config cfg;
+  Disks d;
+  Bumps b;
+  Ring inner, outer;
+  NeighborTable table;
+  NeighborSearch search;
+  std::vector<double> mu_g, m_over_dt;  // bottom friction per disk: mu_bottom G_i, m_i / dt
+  double t = 0, dt = 0;
+  long step = 0;
+  double max_delta = 0;  // largest overlap of the last force evaluation
+  double min_radius = 0;
+};
+
+}  // namespace shearcell
