@@ -1,0 +1,43 @@
+"""python3 -m paper_checks --results results --out results/checks.json --md results/checks.md"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from . import checker, claims, report
+from .model import FAIL
+from .results import Results
+
+
+def source_revision(res) -> str:
+    for name in ("reference", "base"):
+        try:
+            return str(res.study(name).attrs.get("source", "unknown"))
+        except Exception:  # a missing study is reported per claim, not here
+            continue
+    return "unknown"
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="paper_checks", description=__doc__)
+    p.add_argument("--results", default="results", help="the results/ folder")
+    p.add_argument("--claims", default=str(claims.DEFAULT_CLAIMS))
+    p.add_argument("--out", default="results/checks.json")
+    p.add_argument("--md", default="results/checks.md")
+    p.add_argument("--strict", action="store_true", help="exit 1 if any claim FAILs")
+    a = p.parse_args(argv)
+    doc = claims.load(a.claims)
+    res = Results(a.results)
+    records = checker.run(doc, res)
+    meta = {"results": a.results, "source": source_revision(res),
+            "n_sigma": doc["defaults"]["n_sigma"], "n_sigma_reason": doc["defaults"]["n_sigma_reason"]}
+    report.write_json(a.out, records, meta)
+    report.write_markdown(a.md, records, meta)
+    s = report.summary(records)
+    print(f"paper_checks: {s['PASS']} PASS, {s['FAIL']} FAIL, {s['NOT COMPUTABLE']} NOT COMPUTABLE "
+          f"-> {a.out}, {a.md}", file=sys.stderr)
+    return 1 if a.strict and s[FAIL] else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,56 @@
+"""Comparisons with the experiment: digitised profiles (none exist yet), the bimodal p(v_t) next
+to the wheel, and the packing fraction below which the cell stops shearing."""
+from __future__ import annotations
+
+import numpy as np
+
+from . import quantity
+from .bands import band_value, source_profile
+from .. import experiment
+from ..model import NotComputable, Profile, Scalar
+from ..results import STUDIES
+
+
+@quantity("experiment_profile_distance")
+def experiment_profile_distance(res, src, figure, var="vt_mean"):
+    x, y, err = source_profile(res, src, var, "vt_mean_err" if var == "vt_mean" else None)
+    rows = experiment.curve(var, figure)
+    if not rows:
+        raise NotComputable(f"no digitised experimental {var} for Fig. {figure} "
+                            "(paper_checks/data/README.md)")
+    chi, n = experiment.compare_profile(x, y, err, rows)
+    return Scalar(chi, 0.0, {"points": n})
+
+
+@quantity("pdf_curve")
+def pdf_curve(res, study, var, r_pdf, select=None):
+    da = res.var(study, var, select)
+    if "r_pdf" not in da.dims:
+        raise NotComputable(f"{var} has no r_pdf dim")
+    rp = np.asarray(da["r_pdf"].values, float)
+    hit = np.flatnonzero(np.isclose(rp, r_pdf))
+    if hit.size == 0:
+        raise NotComputable(f"{var}: r_pdf = {r_pdf} not among {rp.tolist()}")
+    p = da.isel(r_pdf=int(hit[0]))
+    c = np.asarray(p[p.dims[0]].values, float)
+    return Profile(c, np.nan_to_num(np.asarray(p.values, float)))
+
+
+@quantity("shear_transition_phi")
+def shear_transition_phi(res, study="phi", at=1.0, threshold=0.1, reference=0.811):
+    """Packing fraction (the study's phi axis) halfway between the densest run that does not
+    shear and the loosest run above it that does; 'shears' means v_t(r = at) is at least
+    `threshold` times that of the reference run. The error is half the gap between the two."""
+    dim = STUDIES[study]
+    phis = sorted(res.param_values(study))
+    ref, ref_e = band_value(res, {"study": study, "select": {dim: reference}}, at=at)
+    if ref <= 0:
+        raise NotComputable(f"reference run at phi = {reference} does not move at r = {at}")
+    shears = {p: band_value(res, {"study": study, "select": {dim: p}}, at=at)[0] >= threshold * ref
+              for p in phis}
+    below = [p for p in phis if p <= reference]
+    for lo, hi in zip(below[::-1][1:], below[::-1]):
+        if shears[hi] and not shears[lo]:
+            return Scalar(0.5 * (lo + hi), 0.5 * (hi - lo), {"shears": {str(k): v for k, v in shears.items()}})
+    raise NotComputable(f"no run below phi = {reference} that stops shearing: "
+                        f"{ {str(k): v for k, v in shears.items()} }")

@@ -1,0 +1,97 @@
+"""Claims 13-14: normal contact forces. p(f/<f>) has an exponential tail; strong contacts
+line up into chains (Fig. 19)."""
+from __future__ import annotations
+
+import numpy as np
+
+from . import quantity
+from ..model import NotComputable, Scalar
+from ..results import geometry
+
+
+@quantity("force_tail_fit")
+def force_tail_fit(res, study, x_min=1.5, min_points=4):
+    """Decay rate k of p(x) ~ exp(-k x) fitted to the non-empty log bins with x >= x_min.
+    Our own fit, independent of the reduction's `tail_exponent` attribute."""
+    da = res.var(study, "force_pdf")
+    if da.ndim != 1:
+        raise NotComputable(f"force_pdf has dims {da.dims}")
+    x = np.asarray(da[da.dims[0]].values, float)
+    p = np.asarray(da.values, float)
+    sel = (x >= x_min) & np.isfinite(p) & (p > 0)
+    n = int(np.count_nonzero(sel))
+    if n < min_points:
+        raise NotComputable(f"{n} non-empty bins at f/<f> >= {x_min}: too few for a tail fit")
+    (k, c), cov = np.polyfit(x[sel], np.log(p[sel]), 1, cov=True) if n > 3 else (
+        np.polyfit(x[sel], np.log(p[sel]), 1), np.zeros((2, 2)))
+    return Scalar(float(-k), float(np.sqrt(cov[0, 0])), {"points": n, "x_max": float(x[sel].max())})
+
+
+@quantity("force_tail_attr")
+def force_tail_attr(res, study):
+    """The reduction's fitted tail exponent, as a positive decay rate (the sign the file
+    stores it with is not fixed by the contract)."""
+    da = res.var(study, "force_pdf")
+    if "tail_exponent" not in da.attrs:
+        raise NotComputable("force_pdf has no tail_exponent attribute")
+    k = abs(float(da.attrs["tail_exponent"]))
+    e = abs(float(da.attrs.get("tail_exponent_err", 0.0)))
+    return Scalar(k, e, {"stored": float(da.attrs["tail_exponent"])})
+
+
+def _clusters(p0, p1, tol):
+    """Union-find over segment endpoints, merged when closer than tol (shared disk centres)."""
+    pts = np.vstack([p0, p1])
+    keys = np.round(pts / tol).astype(np.int64)
+    _, node = np.unique(keys, axis=0, return_inverse=True)
+    node = node.reshape(-1)
+    m = len(p0)
+    parent = list(range(node.max() + 1))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for a, b in zip(node[:m], node[m:]):
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[ra] = rb
+    roots = np.array([find(i) for i in node])
+    return pts, roots
+
+
+def max_distance(pts):
+    """Largest distance between two points: the farthest pair lies on the convex hull."""
+    if len(pts) > 3:
+        try:
+            from scipy.spatial import ConvexHull
+            pts = pts[ConvexHull(pts).vertices]
+        except Exception:  # collinear or degenerate: all points are on the 'hull'
+            pass
+    diff = pts[:, None, :] - pts[None, :, :]
+    return float(np.sqrt((diff ** 2).sum(-1)).max())
+
+
+@quantity("force_chain_extent")
+def force_chain_extent(res, study, strong=1.0):
+    """Extent (in d_small) of the largest connected set of contacts with fn > strong * <fn>:
+    a chain of strong forces spans several diameters, a random scatter of them does not."""
+    ds = res.study(study)
+    names = ["chain_x0", "chain_y0", "chain_x1", "chain_y1", "chain_fn"]
+    missing = [n for n in names if n not in ds]
+    if missing:
+        raise NotComputable(f"{study}.nc lacks {missing}")
+    fn = np.asarray(ds["chain_fn"].values, float)
+    if fn.size == 0 or not np.any(fn > 0):
+        raise NotComputable("no contact forces in the snapshot")
+    d = geometry(res.attrs_json(study, "config"))["d_small"]
+    s = fn > strong * fn.mean()
+    p0 = np.column_stack([ds["chain_x0"].values[s], ds["chain_y0"].values[s]])
+    p1 = np.column_stack([ds["chain_x1"].values[s], ds["chain_y1"].values[s]])
+    pts, roots = _clusters(p0, p1, 0.05 * d)
+    labels, counts = np.unique(roots, return_counts=True)
+    big = pts[roots == labels[np.argmax(counts)]]
+    extent = max_distance(big) / d
+    return Scalar(extent, 0.0, {"strong_contacts": int(s.sum()), "largest_cluster_endpoints": int(counts.max())})
