@@ -152,9 +152,10 @@ claims:
     claim: 5
     figure: "6"
     paper: "A weak dependence of the tangential velocity profile on the restitution coefficient e_n is found but no clear tendency"
-    quantity: {name: vt_study_spread, args: {study: e_n, r_range: [0.0, 4.0]}}
+    quantity: {name: vt_study_spread, args: {study: e_n, r_range: [0.0, 4.0], values: [0.2, 0.6, 0.8]}}
     relation: {type: at_most, bound: 0.2}
-    tolerance_reason: "'Weak': the shear-zone band means of all e_n runs within ±10% of their mean, i.e. a spread ≤ 20%."
+    tolerance_reason: "'Weak': the shear-zone band means of Fig. 6's e_n runs within ±10% of their mean, i.e. a spread ≤ 20%."
+    note: "Fig. 6 shows e_n = 0.2, 0.6, 0.8; the study's e_n = 0.3 run is left out of the paper's comparison."
 
   - id: e_n_02_08_alike
     claim: 5
@@ -197,7 +198,7 @@ claims:
     claim: 7
     figure: "8"
     paper: "Only a rather small value of the friction coefficient μ_bottom suffices to reduce the tangential velocities essentially (μ_bottom = 10⁻⁴)"
-    quantity: {name: vt_ratio, args: {num: {study: mu_bottom, select: {mu_bottom: 1.0e-4}}, den: {study: base}, r_range: [2.0, 8.0]}}
+    quantity: {name: vt_ratio, args: {num: {study: mu_bottom, select: {mu_bottom: 1.0e-4}}, den: {study: mu_bottom, select: {mu_bottom: 0.0}}, r_range: [2.0, 8.0]}}
     relation: {type: at_most, bound: 0.5}
     tolerance_reason: "'Essentially' read as at least a factor 2 below the μ_bottom = 0 base run, in r ∈ [2, 8] where Fig. 8's curves separate."
 
@@ -205,9 +206,9 @@ claims:
     claim: 7
     figure: "8"
     paper: "Including such friction … should reduce the tangential velocities of the disks"
-    quantity: {name: vt_study_series, args: {study: mu_bottom, r_range: [1.0, 10.0]}}
+    quantity: {name: vt_study_series, args: {study: mu_bottom, r_range: [1.0, 10.0], values: [1.0e-6, 1.0e-5, 1.0e-4]}}
     relation: {type: ordered, order: decreasing}
-    tolerance_reason: "An ordering with no size given: more bottom friction, less v_t; central values decide."
+    tolerance_reason: "An ordering with no size given: more bottom friction, less v_t, over Fig. 8's three values; central values decide."
     note: "The two smaller μ_bottom of Fig. 8 are unreadable in the OCR (likely 10⁻⁵, 10⁻⁶); the study's own values are used."
 
   # ---- 8. Spin oscillates in sign ----------------------------------------------------------

@@ -29,9 +29,11 @@ def config(omega_in=0.1, omega_out=0.0, mu_bottom=2e-5):
     }
 
 
-DERIVED = {"pairs": [{"species": [0, 0], "t_c": 2.45e-3, "e_n": 0.28},
-                     {"species": [0, 1], "t_c": 2.6e-3, "e_n": 0.30}],
-           "disk-wall": {"t_c": 3.4e-3, "e_n": 0.4}}
+# as the kernel writes it (kernel/src/config.cpp): pairs named after the species
+DERIVED = {"pairs": {"small-small": {"t_c": 2.45e-3, "e_n": 0.28},
+                     "small-large": {"t_c": 2.6e-3, "e_n": 0.30},
+                     "small-wall": {"t_c": 3.4e-3, "e_n": 0.4}},
+           "dt": 2.45e-3 / 60, "tc_over_dt": 60}
 
 
 def _attrs(da, units, long_name, cell_methods=None):
@@ -148,12 +150,12 @@ def paper_world(root, spin_amp=0.3, layered=True, drift=0.0, missing=(), stop_ru
         "base": reduced_run(decay=1.2, drift=drift, run_id="base", seed=1),
         "outer": reduced_run(corotating=True, omega_in=0.0, omega_out=0.1, run_id="outer"),
         "reversed": reduced_run(omega_in=-0.1, run_id="reversed"),
-        "mu": _study([reduced_run(a, d) for a, d in [(0.5, 1.06), (0.6, 1.0268), (0.7, 1.0)]],
-                     "mu", [0.05, 0.2, 1.0]),
-        "e_n": _study([reduced_run(a) for a in (0.50, 0.52, 0.50)], "e_n", [0.2, 0.6, 0.8]),
-        "alpha": _study([reduced_run(a) for a in (0.50, 0.502, 0.498)], "alpha", [0.1, 0.5, 1.0]),
-        "mu_bottom": _study([reduced_run(0.5, d) for d in (1.0, 0.8, 0.5)], "mu_bottom",
-                            [1e-6, 1e-5, 1e-4]),
+        "mu": _study([reduced_run(a, d) for a, d in [(0.5, 1.06), (0.6, 1.0268), (0.65, 1.01), (0.7, 1.0)]],
+                     "mu", [0.05, 0.2, 0.44, 1.0]),
+        "e_n": _study([reduced_run(a) for a in (0.50, 0.49, 0.52, 0.50)], "e_n", [0.2, 0.3, 0.6, 0.8]),
+        "alpha": _study([reduced_run(a) for a in (0.5, 0.50, 0.502, 0.498)], "alpha", [0.0, 0.1, 0.5, 1.0]),
+        "mu_bottom": _study([reduced_run(0.5, d) for d in (1.2, 1.0, 0.8, 0.7, 0.5)], "mu_bottom",
+                            [0.0, 1e-6, 1e-5, 2e-5, 1e-4]),
         "phi": _study([reduced_run(a, d) for a, d in [(0.005, 1), (0.3, 1), (0.5, 1), (0.55, 1), (0.02, 0.5)]],
                       "phi", [0.784, 0.793, 0.811, 0.824, 0.834]),
     }

@@ -45,9 +45,25 @@ def derived_entry(derived, pair):
     return found[0]
 
 
+def species0_pair(res, study, pair):
+    """The kernel names pairs after the species ("small-small", "small-wall"): use the
+    config's species-0 name when the study has one."""
+    try:
+        name = res.attrs_json(study, "config")["species"][0]["name"]
+    except (NotComputable, KeyError, IndexError, TypeError):
+        return pair
+    return f"{name}-{name}" if pair == "small-small" else f"{name}-wall"
+
+
 @quantity("derived_contact")
 def derived_contact(res, key, study="reference", pair="small-small"):
-    entry = derived_entry(res.attrs_json(study, "derived"), pair)
+    derived = res.attrs_json(study, "derived")
+    pairs = derived.get("pairs") if isinstance(derived, dict) else None
+    named = species0_pair(res, study, pair)
+    if isinstance(pairs, dict) and named in pairs:
+        entry = pairs[named]
+    else:
+        entry = derived_entry(derived, pair)
     if key not in entry:
         raise NotComputable(f"`derived` entry for {pair} has no {key!r}")
     return Scalar(float(entry[key]), 0.0, {"pair": pair, "entry": entry})
@@ -55,7 +71,10 @@ def derived_contact(res, key, study="reference", pair="small-small"):
 
 @quantity("time_step")
 def time_step(res, study="reference"):
-    """dt of the run: numerics.dt, or t_c / numerics.tc_over_dt."""
+    """dt of the run: the kernel's derived dt, else numerics.dt, else t_c / numerics.tc_over_dt."""
+    derived = res.attrs_json(study, "derived")
+    if isinstance(derived, dict) and derived.get("dt"):
+        return Scalar(float(derived["dt"]), 0.0, {"from": "derived.dt"})
     num = res.attrs_json(study, "config").get("numerics", {})
     if num.get("dt") is not None:
         return Scalar(float(num["dt"]), 0.0, {"from": "numerics.dt"})

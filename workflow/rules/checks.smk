@@ -1,19 +1,57 @@
-# PLACEHOLDER: the paper-checks engineer replaces this file (rule `checks`, paper_checks/).
-# It exists so that the workflow parses and the page rule has its input before they land.
+# Stage 5: the paper's claims (paper_checks/claims.yaml) judged against results/ -> checks.{json,md}.
+# The checker reads every study the config defines; a study a config leaves out (the smoke
+# config) makes its claims NOT COMPUTABLE rather than breaking the DAG.
+from glob import glob as _checks_glob
+
+
+def checks_sources():
+    """The checker's code and claims: editing a claim or a tolerance reruns the checks."""
+    return sorted(f for f in _checks_glob("paper_checks/**/*", recursive=True)
+                  if Path(f).is_file() and "__pycache__" not in f)
+
+
+rule checks_stop_config:
+    output:
+        "results/checks/bottom_stop/config.json",
+    log:
+        "logs/checks/stop_config.log",
+    resources:
+        mem_mb=100,
+        runtime=1,
+    shell:
+        "{PYTHON} -m paper_checks.stop_scene {output} > {log} 2>&1"
+
+
+rule checks_stop_run:
+    # Claim 2: one disk, mu_bottom = 2e-5, stops in v0 / (mu g). About a second of kernel time.
+    input:
+        kernel=KERNEL_BIN,
+        config="results/checks/bottom_stop/config.json",
+    output:
+        "results/checks/bottom_stop/run.h5",
+    log:
+        "logs/checks/stop_run.log",
+    threads: 1
+    resources:
+        mem_mb=200,
+        runtime=5,
+    shell:
+        "{input.kernel} run {input.config} -o {output} > {log} 2>&1"
 
 
 rule checks:
     input:
-        expand("results/studies/{study}.nc", study=STUDY_NAMES),
+        studies=expand("results/studies/{study}.nc", study=STUDY_NAMES),
+        stop_run="results/checks/bottom_stop/run.h5",
+        code=checks_sources(),
     output:
         json="results/checks.json",
         md="results/checks.md",
     log:
         "logs/checks.log",
+    threads: 1
     resources:
-        mem_mb=500,
-        runtime=5,
-    run:
-        Path(output.json).write_text('{"claims": [], "note": "paper_checks not implemented yet"}\n')
-        Path(output.md).write_text("| claim | verdict |\n|---|---|\n| (paper_checks not implemented yet) | - |\n")
-        Path(log[0]).write_text("placeholder checks rule\n")
+        mem_mb=1000,
+        runtime=10,
+    shell:
+        "{PYTHON} -m paper_checks --results results --out {output.json} --md {output.md} > {log} 2>&1"
