@@ -40,6 +40,24 @@ claims:
       One significant figure: 0.25 … 0.35 all print as 0.3. G/g masses give 0.28, ρ·h masses 0.22
       (rejected).
 
+  - id: table2_contact_time_collision
+    claim: 1
+    figure: Table II
+    paper: "t_c = π/ω … Note that t_c and e_n are strictly valid for small η only, since we use the condition f_ij · n_ij > 0 to determine when a contact ends."
+    quantity: {name: derived_contact, args: {key: t_c_exact, study: reference, pair: small-small}}
+    relation: {type: close, value: 2.4e-3, rel_tol: 0.05}
+    tolerance_reason: "As table2_contact_time."
+    note: "t_c_exact is the kernel's integrated head-on collision under the paper's normal law (dissipation dropped where the total force would attract), not the small-η formula."
+
+  - id: table2_restitution_collision
+    claim: 1
+    figure: Table II
+    paper: "e_n = exp(−η π/ω) = 0.3 … strictly valid for small η only"
+    quantity: {name: derived_contact, args: {key: e_n_exact, study: reference, pair: small-small}}
+    relation: {type: close, value: 0.3, abs_tol: 0.05}
+    tolerance_reason: "As table2_restitution."
+    note: "The restitution a head-on collision actually has under the paper's contact law; Table II's 0.3 is the formula. A FAIL here is the paper's own small-η caveat made a number."
+
   - id: table2_time_step
     claim: 1
     figure: Table II
@@ -343,6 +361,25 @@ claims:
     tolerance_reason: "'No shearing': v_t at r = 1 below a tenth of the φ = 0.811 run's (see phi_0793_shears)."
 
   # ---- 11. φ(r): layering and dilatancy ----------------------------------------------------
+  - id: phi_r_layering_shear_zone
+    claim: 11
+    figure: "17"
+    paper: "φ shows distinct oscillations … in the shear zone. These oscillations indicate that the disks are located in layers parallel to the wall"
+    quantity: {name: phi_period, args: {study: reference, r_range: [0.5, 6.0], what: strength}}
+    relation: {type: at_least, bound: 0.3}
+    tolerance_reason: >-
+      'Distinct': a sine of the dominant period carries at least 30% of the variance of φ(r)
+      about its straight-line trend in the band; without layering the best sine carries only
+      what noise and curvature happen to share with it.
+
+  - id: phi_r_layering_outer_wall
+    claim: 11
+    figure: "17"
+    paper: "… and also close to the outer wall"
+    quantity: {name: phi_period, args: {study: reference, r_range: [0.5, 6.0], from_outer: true, what: strength}}
+    relation: {type: at_least, bound: 0.3}
+    tolerance_reason: "As phi_r_layering_shear_zone."
+
   - id: phi_r_period_shear_zone
     claim: 11
     figure: "17"

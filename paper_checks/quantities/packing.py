@@ -36,7 +36,9 @@ def dominant_period(x, y, periods):
 
 
 @quantity("phi_period")
-def phi_period(res, study, r_range, from_outer=False, periods=(0.4, 2.5, 0.01)):
+def phi_period(res, study, r_range, from_outer=False, periods=(0.4, 2.5, 0.01), what="period"):
+    """The dominant period of phi(r) in the band (what = 'period'), or the fraction of phi's
+    variance about its trend that a sine of that period carries (what = 'strength')."""
     lo, hi = resolve_range(res, study, r_range, from_outer)
     x, y = phi_profile(res, study)
     sel = (x >= lo) & (x <= hi)
@@ -45,7 +47,10 @@ def phi_period(res, study, r_range, from_outer=False, periods=(0.4, 2.5, 0.01)):
     # a period longer than half the band cannot be told from a trend
     trial = np.arange(periods[0], min(periods[1], (hi - lo) / 2) + 1e-9, periods[2])
     p, gain = dominant_period(x[sel], y[sel], trial)
-    return Scalar(p, periods[2], {"variance_explained": gain, "band": [lo, hi]})
+    details = {"period": p, "variance_explained": gain, "band": [lo, hi]}
+    if what == "strength":
+        return Scalar(gain, 0.0, details)
+    return Scalar(p, periods[2], details)
 
 
 @quantity("phi_band_difference")

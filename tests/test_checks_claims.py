@@ -1,0 +1,81 @@
+"""claims.yaml and data/experiment.csv: valid, complete, and honest by construction."""
+import re
+
+import pytest
+
+from paper_checks import claims, experiment
+from paper_checks.quantities import QUANTITIES
+from paper_checks.relations import RELATIONS
+
+
+@pytest.fixture(scope="module")
+def doc():
+    return claims.load()
+
+
+def test_every_digest_claim_is_covered(doc):
+    covered = {c["claim"] for c in doc["claims"]}
+    assert set(range(1, 16)) <= covered
+    assert "experiment" in covered
+
+
+def test_every_claim_names_a_registered_quantity_and_relation(doc):
+    for c in doc["claims"]:
+        assert c["quantity"]["name"] in QUANTITIES, c["id"]
+        assert c["relation"]["type"] in RELATIONS, c["id"]
+
+
+def test_every_tolerance_has_a_reason(doc):
+    ids = {c["id"] for c in doc["claims"]}
+    for c in doc["claims"]:
+        reason = c["tolerance_reason"]
+        m = re.match(r"As (\w+)", reason)
+        if m:  # a reason by reference must point at a claim that has one
+            assert m.group(1) in ids and m.group(1) != c["id"], c["id"]
+        else:
+            assert len(reason.split()) >= 5, c["id"]
+
+
+def test_experimental_references_resolve(doc):
+    def refs(v):
+        if isinstance(v, dict) and set(v) == {"experiment"}:
+            yield v["experiment"]
+        elif isinstance(v, (list, dict)):
+            for x in (v.values() if isinstance(v, dict) else v):
+                yield from refs(x)
+    for c in doc["claims"]:
+        for ref in refs(c["relation"]):
+            experiment.value(ref)
+
+
+def test_experiment_csv_holds_only_stated_values_with_provenance():
+    rows = experiment.load()
+    assert {r["id"] for r in rows} == {"vt_pdf_peak_r1_rest", "vt_pdf_peak_r1_moving", "phi_transition"}
+    for r in rows:
+        assert r["method"] == "stated in text"
+        assert r["source"] and r["digitised_by"]
+
+
+def test_compare_profile_chi():
+    import numpy as np
+    rows = [{"x": str(x), "y": str(0.5 * np.exp(-x)), "uncertainty": "0.01"} for x in (1, 2, 3)]
+    r = np.linspace(0, 5, 51)
+    chi, n = experiment.compare_profile(r, 0.5 * np.exp(-r), None, rows)
+    assert n == 3 and chi < 0.1
+    chi_off, _ = experiment.compare_profile(r, 0.5 * np.exp(-r) + 0.05, None, rows)
+    assert chi_off == pytest.approx(5.0, rel=0.01)
+    from paper_checks.model import NotComputable
+    with pytest.raises(NotComputable):
+        experiment.compare_profile(r, r, None, [{"x": "1", "y": "1", "uncertainty": ""}])
+
+
+def test_bad_claims_file_is_rejected(tmp_path):
+    bad = tmp_path / "claims.yaml"
+    bad.write_text("defaults: {n_sigma: 2, n_sigma_reason: 'two standard errors'}\n"
+                   "claims:\n- {id: x, claim: 1, figure: '1', paper: 'abc', "
+                   "quantity: {name: nope}, relation: {type: close}, tolerance_reason: 'because of reasons'}\n")
+    with pytest.raises(ValueError, match="unknown quantity"):
+        claims.load(bad)
+    bad.write_text(re.sub("tolerance_reason: 'because of reasons'", "", bad.read_text()))
+    with pytest.raises(Exception):
+        claims.load(bad)

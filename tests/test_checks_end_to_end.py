@@ -1,0 +1,86 @@
+"""The checker end to end on synthetic results/ trees laid out as docs/data-format.md says."""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from paper_checks import synthetic
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def check(root):
+    out, md = root / "checks.json", root / "checks.md"
+    subprocess.run([sys.executable, "-m", "paper_checks", "--results", str(root),
+                    "--out", str(out), "--md", str(md)], check=True, cwd=REPO,
+                   capture_output=True, text=True)
+    doc = json.loads(out.read_text())
+    return {c["id"]: c for c in doc["claims"]}, doc, md.read_text()
+
+
+@pytest.fixture(scope="module")
+def paper_like(tmp_path_factory):
+    return check(synthetic.paper_world(tmp_path_factory.mktemp("paper")))
+
+
+def test_writes_both_files(paper_like):
+    by_id, doc, md = paper_like
+    assert doc["schema"] == "shearcell-paper-checks/1"
+    assert doc["summary"]["total"] == len(by_id)
+    assert md.startswith("# Paper checks")
+    for cid in by_id:
+        assert f"| {cid} |" in md
+    for c in by_id.values():
+        assert c["verdict"] in {"PASS", "FAIL", "NOT COMPUTABLE"}
+
+
+def test_paper_like_world_passes_what_it_was_built_to_pass(paper_like):
+    by_id, _, _ = paper_like
+    expected_pass = ["table2_contact_time", "table2_restitution", "bottom_friction_stop_analytic",
+                     "mu_profiles_cross", "spin_sign_oscillation", "phi_r_period_shear_zone",
+                     "fabric_shear_zone_peaks", "phi_r_layering_shear_zone", "force_tail_exponent_fit", "outer_solid_block",
+                     "steady_reference_shear_zone", "phi_0834_blocked", "phi_0784_no_shear"]
+    for cid in expected_pass:
+        assert by_id[cid]["verdict"] == "PASS", (cid, by_id[cid])
+    # no claim broke on a well-formed input
+    internal = [c for c in by_id.values() if c["verdict"] == "NOT COMPUTABLE"
+                and not c["id"].startswith("exp_fig")]
+    assert internal == []
+
+
+def test_the_collision_restitution_fails_as_the_paper_warns(paper_like):
+    by_id, _, _ = paper_like
+    assert by_id["table2_restitution_collision"]["verdict"] == "FAIL"
+
+
+def test_undigitised_experiment_is_not_computable_with_reason(paper_like):
+    by_id, _, md = paper_like
+    c = by_id["exp_fig4_vt_profile"]
+    assert c["verdict"] == "NOT COMPUTABLE" and "digitised" in c["reason"]
+    assert "NOT COMPUTABLE" in md
+
+
+def test_broken_features_fail_their_claims(tmp_path):
+    by_id, _, _ = check(synthetic.paper_world(tmp_path, spin_amp=0.0, layered=False, drift=0.05))
+    assert by_id["spin_sign_oscillation"]["verdict"] == "FAIL"
+    assert by_id["steady_reference_shear_zone"]["verdict"] == "FAIL"
+    assert by_id["phi_r_layering_shear_zone"]["verdict"] == "FAIL"
+    assert by_id["phi_r_layering_outer_wall"]["verdict"] == "FAIL"
+    assert by_id["spin_amplitude_decreasing"]["verdict"] == "NOT COMPUTABLE"  # no lobes at all
+
+
+def test_missing_inputs_are_not_computable(tmp_path):
+    by_id, doc, _ = check(synthetic.paper_world(tmp_path, missing=("mu", "phi"), stop_run=False))
+    for cid in ("mu_profiles_cross", "mu_shear_zone_order", "phi_0834_blocked", "exp_transition_phi",
+                "bottom_friction_stop_paper"):
+        assert by_id[cid]["verdict"] == "NOT COMPUTABLE", cid
+        assert "missing input" in by_id[cid]["reason"]
+    assert by_id["table2_contact_time"]["verdict"] == "PASS"
+
+
+def test_empty_results_dir_still_writes_both_files(tmp_path):
+    by_id, doc, md = check(tmp_path)
+    assert doc["summary"]["NOT COMPUTABLE"] == doc["summary"]["total"]
+    assert "NOT COMPUTABLE" in md
