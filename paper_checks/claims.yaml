@@ -444,8 +444,11 @@ claims:
     figure: 20a
     paper: "In the shear zone, a triangular structure with preferred angles 90°, −30°, and +30° is obvious."
     quantity: {name: fabric_hist, args: {study: reference, ring: 0}}
-    relation: {type: peaks_at, positions: [90.0, -30.0, 30.0], tol: 10.0, period: 180.0}
-    tolerance_reason: "±10°: a third of the 30° between neighbouring expected peaks; 90° and −90° are one axis."
+    relation: {type: peaks_at, positions: [90.0, -30.0, 30.0], tol: 10.0, period: 180.0, min_prominence: 0.1}
+    tolerance_reason: >-
+      ±10°: a third of the 30° between neighbouring expected peaks; 90° and −90° are one axis. A
+      maximum counts if its prominence is ≥ 10% of the histogram's range, so bin-to-bin noise
+      is no peak.
 
   - id: fabric_shear_zone_into_rotation
     claim: 13
@@ -490,7 +493,7 @@ claims:
     figure: 20c
     paper: "Near the outer ring, again a very distinct triangular structure occurs"
     quantity: {name: fabric_hist, args: {study: reference, ring: 2}}
-    relation: {type: peaks_at, positions: [90.0, -30.0, 30.0], tol: 10.0, period: 180.0}
+    relation: {type: peaks_at, positions: [90.0, -30.0, 30.0], tol: 10.0, period: 180.0, min_prominence: 0.1}
     tolerance_reason: "As fabric_shear_zone_peaks."
 
   - id: fabric_outer_equal
@@ -550,8 +553,10 @@ claims:
     figure: "13"
     paper: "Experimentally, a non-Gaussian but bimodal distribution is measured with two peaks at v_t = 0 and v_t ≈ 0.6."
     quantity: {name: pdf_curve, args: {study: reference, var: pdf_vt, r_pdf: 1}}
-    relation: {type: peaks_at, positions: [{experiment: vt_pdf_peak_r1_rest}, {experiment: vt_pdf_peak_r1_moving}], tol: 0.1}
-    tolerance_reason: "±0.1: the text gives ≈ 0.6 to one figure; each experimental peak needs a simulated maximum within 0.1."
+    relation: {type: peaks_at, positions: [{experiment: vt_pdf_peak_r1_rest}, {experiment: vt_pdf_peak_r1_moving}], tol: 0.1, min_prominence: 0.1}
+    tolerance_reason: >-
+      ±0.1: the text gives ≈ 0.6 to one figure; each experimental peak needs a simulated maximum
+      within 0.1 whose prominence is ≥ 10% of the density's range (noise wiggles are no mode).
     note: "The paper says its own simulation does not show the peak at rest ('we do not find in the simulation many disks at rest'), so a FAIL here agrees with the paper."
 
   - id: exp_transition_phi

@@ -36,6 +36,12 @@ def _err(m) -> float:
     return abs(e)
 
 
+def _by_error(ok_central, ok) -> str:
+    """Say so when only the error allowance makes a check pass: the report must not read such a
+    PASS as a reproduction of the number."""
+    return "passes only within the error allowance" if ok and not ok_central else ""
+
+
 @relation("close")
 def close(m, value, abs_tol=None, rel_tol=None, n_sigma=2.0):
     """|ours - value| <= tol + n_sigma * err, tol = abs_tol or rel_tol * |value|."""
@@ -46,8 +52,9 @@ def close(m, value, abs_tol=None, rel_tol=None, n_sigma=2.0):
     allowed = tol + n_sigma * _err(m)
     dev = abs(m.value - value)
     tol_txt = f"± {num(abs_tol)}" if abs_tol is not None else f"± {100 * rel_tol:g}%"
+    note = _by_error(dev <= tol, dev <= allowed)
     return Judgement(dev <= allowed, pm(m.value, m.err), f"{num(value)} {tol_txt}",
-                     f"deviation {num(dev)}, allowed {num(allowed)}")
+                     f"deviation {num(dev)}, allowed {num(allowed)}" + (f"; {note}" if note else ""))
 
 
 @relation("within")
@@ -56,7 +63,8 @@ def within(m, lo, hi, n_sigma=2.0):
     m = _scalar(m)
     slack = n_sigma * _err(m)
     ok = (lo - slack) <= m.value <= (hi + slack)
-    return Judgement(ok, pm(m.value, m.err), f"in [{num(lo)}, {num(hi)}]")
+    return Judgement(ok, pm(m.value, m.err), f"in [{num(lo)}, {num(hi)}]",
+                     _by_error(lo <= m.value <= hi, ok))
 
 
 @relation("at_most")
@@ -65,7 +73,9 @@ def at_most(m, bound, strict=False, n_sigma=2.0):
     m = _scalar(m)
     limit = bound + n_sigma * _err(m)
     ok = m.value < limit if strict else m.value <= limit
-    return Judgement(ok, pm(m.value, m.err), f"{'<' if strict else '≤'} {num(bound)}")
+    central = m.value < bound if strict else m.value <= bound
+    return Judgement(ok, pm(m.value, m.err), f"{'<' if strict else '≤'} {num(bound)}",
+                     _by_error(central, ok))
 
 
 @relation("at_least")
@@ -74,7 +84,9 @@ def at_least(m, bound, strict=False, n_sigma=2.0):
     m = _scalar(m)
     limit = bound - n_sigma * _err(m)
     ok = m.value > limit if strict else m.value >= limit
-    return Judgement(ok, pm(m.value, m.err), f"{'>' if strict else '≥'} {num(bound)}")
+    central = m.value > bound if strict else m.value >= bound
+    return Judgement(ok, pm(m.value, m.err), f"{'>' if strict else '≥'} {num(bound)}",
+                     _by_error(central, ok))
 
 
 def _significant_signs(x, y, err, n_sigma, min_abs):
@@ -170,38 +182,45 @@ def _circular_distance(a, b, period):
     return min(d, period - d)
 
 
-def local_maxima(x, y, period=None):
-    """Indices of points higher than both neighbours (wrapping round when periodic)."""
+def prominent_maxima(y, min_prominence, period=None):
+    """Indices of maxima that rise at least min_prominence * (max - min) above the higher of
+    the two minima separating them from higher ground (topographic prominence), so that the
+    wiggles of a noisy histogram do not count as peaks. A periodic curve is tiled three times
+    and the middle copy read."""
+    from scipy.signal import find_peaks
     n = len(y)
-    out = []
-    for i in range(n):
-        if period is None and (i == 0 or i == n - 1):
-            left = y[i - 1] if i > 0 else -np.inf
-            right = y[i + 1] if i < n - 1 else -np.inf
-        else:
-            left, right = y[(i - 1) % n], y[(i + 1) % n]
-        if y[i] > left and y[i] >= right:
-            out.append(i)
-    return out
+    thr = min_prominence * float(np.max(y) - np.min(y))
+    if period is None:
+        idx, _ = find_peaks(y, prominence=thr if thr > 0 else None)
+        return list(idx)
+    idx, _ = find_peaks(np.tile(y, 3), prominence=thr if thr > 0 else None)
+    return sorted({int(i) - n for i in idx if n <= i < 2 * n})
 
 
 @relation("peaks_at")
-def peaks_at(m, positions, tol, period=None, min_prominence=0.0, n_sigma=2.0):
-    """Each expected position has a local maximum of y within tol (circular when period is
-    given, e.g. 180 for fabric angles). A maximum counts only if it stands min_prominence
-    (relative to the curve's mean) above the mean."""
+def peaks_at(m, positions, tol, period=None, min_prominence=0.1, max_extra=0, n_sigma=2.0):
+    """Each expected position has a maximum of y within tol (circular when period is given,
+    e.g. 180 for fabric angles), and at most max_extra other maxima exist: 'peaks at 0 and 0.6'
+    says these are the modes, and a noisy curve whose many maxima happen to include them does
+    not show it. A maximum counts only if its prominence is at least min_prominence of the
+    curve's full range (see prominent_maxima)."""
     if not isinstance(m, Profile):
         raise TypeError("peaks_at needs a Profile")
     x, y = np.asarray(m.x, float), np.asarray(m.y, float)
     if x.size < 3 or not np.all(np.isfinite(y)) or np.allclose(y, y[0]):
         raise NotComputable("curve is too short, not finite, or flat")
-    mean = float(np.mean(y))
-    peaks = [i for i in local_maxima(x, y, period) if y[i] > mean * (1 + min_prominence)]
-    found, missing = [], []
-    for p in positions:
-        near = [x[i] for i in peaks if _circular_distance(x[i], p, period) <= tol]
-        (found if near else missing).append(p)
-    listed = ", ".join(num(x[i]) for i in sorted(peaks, key=lambda i: -y[i])[:6])
-    return Judgement(not missing, f"maxima at {listed or 'none'}",
-                     f"peaks at {', '.join(num(p) for p in positions)} ± {num(tol)}",
-                     f"missing: {', '.join(num(p) for p in missing)}" if missing else "")
+    peaks = prominent_maxima(y, min_prominence, period)
+    missing = [p for p in positions
+               if not any(_circular_distance(x[i], p, period) <= tol for i in peaks)]
+    extra = [i for i in peaks
+             if not any(_circular_distance(x[i], p, period) <= tol for p in positions)]
+    listed = ", ".join(num(x[i]) for i in sorted(peaks, key=lambda i: -y[i])[:8])
+    detail = []
+    if missing:
+        detail.append(f"missing: {', '.join(num(p) for p in missing)}")
+    if len(extra) > max_extra:
+        detail.append(f"{len(extra)} other maxima (allowed {max_extra}): "
+                      f"{', '.join(num(x[i]) for i in extra[:8])}")
+    return Judgement(not missing and len(extra) <= max_extra, f"maxima at {listed or 'none'}",
+                     f"peaks at {', '.join(num(p) for p in positions)} ± {num(tol)}, "
+                     f"≤ {max_extra} others", "; ".join(detail))

@@ -118,3 +118,7 @@ def test_peaks_at_linear_axis():
     assert judge("peaks_at", Profile(v, bimodal), positions=[0.0, 0.6], tol=0.1)
     single = np.exp(-0.5 * ((v - 0.2) / 0.15) ** 2)
     assert not judge("peaks_at", Profile(v, single), positions=[0.0, 0.6], tol=0.1)
+    spiky = bimodal + 0.8 * (np.arange(v.size) % 17 == 0)   # many tall noise spikes
+    assert not judge("peaks_at", Profile(v, spiky), positions=[0.0, 0.6], tol=0.1)
+    small_noise = bimodal + 0.02 * np.sin(40 * v)          # wiggles below the prominence cut
+    assert judge("peaks_at", Profile(v, small_noise), positions=[0.0, 0.6], tol=0.1)

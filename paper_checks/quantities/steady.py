@@ -17,6 +17,8 @@ def block_trend(res, study, r_range, select=None):
     if set(da.dims) != {"block", "r"}:
         raise NotComputable(f"vt_block has dims {da.dims}, need (block, r)")
     band = da.where((da["r"] >= r_range[0]) & (da["r"] <= r_range[1]), drop=True)
+    if band.sizes.get("r", 0) == 0:
+        raise NotComputable(f"no profile positions in r ∈ {r_range}")
     y = np.asarray(band.mean("r", skipna=True).values, float)
     y = y[np.isfinite(y)]
     n = y.size
