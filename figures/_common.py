@@ -1,0 +1,128 @@
+"""Plotting helpers shared by the figure scripts: CLI, study access, axes, saving.
+
+Each figNN_<slug>.py reads study NetCDF files only and writes <out>.pdf and <out>.png; its
+module docstring's first line is the caption the results page shows.
+"""
+import argparse
+import json
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import xarray as xr  # noqa: E402
+
+R_LABEL = r"$r = (r' - R_{\rm in}) / d_{\rm small}$"
+
+
+def parse(description):
+    p = argparse.ArgumentParser(description=description)
+    p.add_argument("--study", action="append", default=[], metavar="NAME=PATH",
+                   help="a study file (results/studies/NAME.nc)")
+    p.add_argument("--options", default="{}", help="figure options (JSON, config key figures)")
+    p.add_argument("--out", required=True, help="output stem: writes STEM.pdf and STEM.png")
+    a = p.parse_args()
+    studies = {}
+    for item in a.study:
+        name, path = item.split("=", 1)
+        studies[name] = xr.open_dataset(path, engine="h5netcdf").load()
+    return studies, json.loads(a.options), a.out
+
+
+def save(fig, stem):
+    fig.savefig(f"{stem}.pdf")
+    fig.savefig(f"{stem}.png", dpi=150)
+    plt.close(fig)
+
+
+def label(da, fallback=""):
+    name = da.attrs.get("long_name", fallback or da.name)
+    units = da.attrs.get("units", "1")
+    return name if units in ("1", "") else f"{name} ({units})"
+
+
+def config_of(ds):
+    """The resolved kernel config of a study file (single run) or of its first run."""
+    if "config" in ds.attrs:
+        return json.loads(ds.attrs["config"])
+    return json.loads(str(ds["config"].values.flat[0]))
+
+
+def walls_of(ds):
+    return json.loads(ds.attrs["walls"]) if "walls" in ds.attrs else config_of(ds)["walls"]
+
+
+def param_dim(ds):
+    """The parameter dim of a multi-run study (None for a single run)."""
+    name = ds.attrs.get("study")
+    return name if name in ds.dims else None
+
+
+def positive(y):
+    """Semilog axes cannot show v_t <= 0 (far-field noise): mask it, as the paper's plots do."""
+    y = np.asarray(y, float)
+    return np.where(y > 0, y, np.nan)
+
+
+def profile_lines(ax, ds, var, values=None, semilog=False, fmt="{:g}", **kw):
+    """One line of ds[var] vs r per parameter value (or one line for a single run)."""
+    dim = param_dim(ds)
+    if dim is None:
+        y = ds[var].values
+        ax.plot(ds["r"], positive(y) if semilog else y, "o-", ms=3, **kw)
+    else:
+        for v in ds[dim].values:
+            if values is not None and not np.any(np.isclose(v, values)):
+                continue
+            y = ds[var].sel({dim: v}).values
+            ax.plot(ds["r"], positive(y) if semilog else y, "o-", ms=3,
+                    label=f"{ds[dim].attrs.get('long_name', dim).split()[-1]} = {fmt.format(v)}", **kw)
+        ax.legend(fontsize=8)
+    if semilog:
+        ax.set_yscale("log")
+    ax.set_xlabel(R_LABEL)
+    ax.set_ylabel(label(ds[var]))
+    return ax
+
+
+def profile_figure(ds, var, stem, semilog=False, values=None, title=None, note=None):
+    fig, ax = plt.subplots(figsize=(5, 3.8), constrained_layout=True)
+    profile_lines(ax, ds, var, values=values, semilog=semilog)
+    if title:
+        ax.set_title(title, fontsize=10)
+    if note:
+        ax.text(0.98, 0.97, note, transform=ax.transAxes, ha="right", va="top", fontsize=7, color="0.4")
+    save(fig, stem)
+
+
+def disks(ax, x, y, radius, color=None, cmap=None, norm=None, **kw):
+    """Disks drawn at true size (data units)."""
+    from matplotlib.collections import EllipseCollection
+    d = 2 * np.asarray(radius)
+    col = EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=np.column_stack([x, y]),
+                            offset_transform=ax.transData, cmap=cmap, norm=norm, **kw)
+    if color is not None and cmap is not None:
+        col.set_array(np.asarray(color))
+    elif color is not None:
+        col.set_facecolor(color)
+    ax.add_collection(col)
+    return col
+
+
+def rings(ax, walls, bumps=True, color="k"):
+    """Both rings, with their bumps at t = 0 (angles from bump_count, evenly spaced)."""
+    from matplotlib.patches import Circle
+    for name in ("inner", "outer"):
+        w = walls[name]
+        ax.add_patch(Circle((0, 0), w["radius"], fill=False, color=color, lw=0.8))
+        nb = int(w.get("bump_count") or round(2 * np.pi * w["radius"] / w.get("bump_spacing", 0.005)))
+        br = w.get("bump_radius", 0.0)
+        if bumps and nb and br > 0:
+            th = np.asarray(w.get("bump_angle0", np.arange(nb) * 2 * np.pi / nb))
+            rc = w["radius"] + w.get("bump_offset", 0.0)
+            disks(ax, rc * np.cos(th), rc * np.sin(th), np.full(th.size, br), color="0.3")
+    R = walls["outer"]["radius"] * 1.05
+    ax.set_xlim(-R, R)
+    ax.set_ylim(-R, R)
+    ax.set_aspect("equal")

@@ -1,0 +1,19 @@
+"""Figs. 13 and 14 differ only in the y scale: the distributions of v_t, v_r, s at r = 1, 4, 10."""
+import matplotlib.pyplot as plt
+import numpy as np
+from _common import save
+
+
+def pdf_figure(ds, stem, semilog):
+    fig, axes = plt.subplots(1, 3, figsize=(11, 3.6), constrained_layout=True)
+    for ax, (var, dim, name) in zip(axes, (("pdf_vt", "bin_vt", "v_t"), ("pdf_vr", "bin_vr", "v_r"),
+                                           ("pdf_spin", "bin_spin", "s"))):
+        for rv in ds["r_pdf"].values:
+            y = ds[var].sel(r_pdf=rv).values
+            ax.plot(ds[dim], np.where(y > 0, y, np.nan) if semilog else y, "-", label=f"r = {rv:g}")
+        if semilog:
+            ax.set_yscale("log")
+        ax.set_xlabel(name)
+        ax.set_ylabel(f"p({name})")
+        ax.legend(fontsize=8)
+    save(fig, stem)

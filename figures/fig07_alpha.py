@@ -1,0 +1,5 @@
+"""Fig. 7: v_t(r) with Eq. 5 tangential springs k_t = alpha k_n (alpha = 0: Eq. 4); the paper's alpha values are lost in the OCR."""
+from _common import parse, profile_figure
+
+studies, options, out = parse(__doc__)
+profile_figure(studies["alpha"], "vt_mean", out, note="alpha values: our choice")
