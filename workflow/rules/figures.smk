@@ -11,6 +11,7 @@ rule figure:
     params:
         studies=figure_study_args,
         options=lambda wildcards: json.dumps(config["figures"]),
+        python=PYTHON,
         stem=lambda wildcards, output: output.pdf[: -len(".pdf")],
     log:
         "logs/figures/fig{n}.log",
@@ -21,5 +22,5 @@ rule figure:
         mem_mb=2000,
         runtime=10,
     shell:
-        "MPLBACKEND=Agg {PYTHON} {input.script} {params.studies}"
+        "MPLBACKEND=Agg {params.python} {input.script} {params.studies}"
         " --options '{params.options}' --out {params.stem} > {log} 2>&1"

@@ -11,10 +11,8 @@ rule run_config:
     resources:
         mem_mb=100,
         runtime=1,
-    run:
-        # The id is the hash of this text, so the file never changes for a given id.
-        Path(output[0]).write_text(params.text + "\n")
-        Path(log[0]).write_text(f"wrote {output[0]}\n")
+    script:
+        "../scripts/write_run_config.py"
 
 
 rule simulate:
