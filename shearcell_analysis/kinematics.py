@@ -19,7 +19,7 @@ def select(times, window, what):
     written every 0.1 s and a window spaced 0.2 s uses every other snapshot.
     """
     start, end, spacing = window["start"], window.get("end"), window["spacing"]
-    tol = 1e-3 * spacing
+    tol = 1e-2 * spacing   # snapshot times sit on the dt grid, off the schedule by <= dt/2
     q = (times - start) / spacing
     keep = (times >= start - tol) & (np.abs(q - np.round(q)) * spacing < tol)
     if end is not None:

@@ -20,6 +20,8 @@ def make_study(paths, description):
     else:
         keep = [ds[[v for v in ds.data_vars if set(ds[v].dims) <= SHARED_DIMS]] for ds in runs]
         keep = [k.drop_dims([d for d in ("obs_time",) if d in k.dims]) for k in keep]
+        # the phi study's dim is named phi, like the phi(r) profile: the profile becomes phi_r
+        keep = [k.rename({par["name"]: f"{par['name']}_r"}) if par["name"] in k else k for k in keep]
         ds = xr.concat(keep, dim=par["name"], data_vars="all", coords="minimal",
                        compat="override", combine_attrs="drop_conflicts")
         ds.coords[par["name"]] = xr.Variable(par["name"], np.asarray(description["values"], float),

@@ -4,7 +4,7 @@ import logging
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parent.parent))  # noqa: F821
+import _repo  # noqa: F401,E402 (puts the repository root on sys.path)
 from shearcell_analysis.reduce import write_netcdf  # noqa: E402
 from shearcell_analysis.studies import make_study  # noqa: E402
 

@@ -3,7 +3,7 @@ import logging
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(snakemake.scriptdir).parent.parent))  # noqa: F821 (snakemake global)
+import _repo  # noqa: F401,E402 (puts the repository root on sys.path)
 from shearcell_analysis.reduce import reduce_run, write_netcdf  # noqa: E402
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)  # noqa: F821
