@@ -131,9 +131,9 @@ def reduced_run(amplitude=0.5, decay=1.0, floor=1e-5, spin_amp=0.3, layered=True
 
 
 def _study(runs, dim, values):
-    # the phi study's dim is named like the phi(r_phi) variable (docs/data-format.md); a
-    # Dataset cannot hold both, so that study goes without phi(r)
-    runs = [ds.drop_vars(dim) if dim in ds.data_vars else ds for ds in runs]
+    # the phi study's dim is named like the phi(r_phi) variable: there the profile is phi_r
+    # (docs/data-format.md §3)
+    runs = [ds.rename({dim: f"{dim}_r"}) if dim in ds.data_vars else ds for ds in runs]
     ds = xr.concat(runs, dim=xr.DataArray(values, dims=dim, name=dim), combine_attrs="drop_conflicts")
     ds[dim].attrs.update(units="1", long_name=dim)
     return ds
