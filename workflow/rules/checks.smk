@@ -1,13 +1,9 @@
 # Stage 5: the paper's claims (paper_checks/claims.yaml) judged against results/ -> checks.{json,md}.
 # The checker reads every study the config defines; a study a config leaves out (the smoke
 # config) makes its claims NOT COMPUTABLE rather than breaking the DAG.
-from glob import glob as _checks_glob
-
-
-def checks_sources():
-    """The checker's code and claims: editing a claim or a tolerance reruns the checks."""
-    return sorted(f for f in _checks_glob("paper_checks/**/*", recursive=True)
-                  if Path(f).is_file() and "__pycache__" not in f)
+# The checker's code and claims are inputs: editing a claim or a tolerance reruns the checks.
+CHECKS_SOURCES = sorted(f for f in glob("paper_checks/**/*", recursive=True)
+                        if Path(f).is_file() and "__pycache__" not in f)
 
 
 rule checks_stop_config:
@@ -15,11 +11,13 @@ rule checks_stop_config:
         "results/checks/bottom_stop/config.json",
     log:
         "logs/checks/stop_config.log",
+    params:
+        python=PYTHON,
     resources:
         mem_mb=100,
         runtime=1,
     shell:
-        "{PYTHON} -m paper_checks.stop_scene {output} > {log} 2>&1"
+        "{params.python} -m paper_checks.stop_scene {output} > {log} 2>&1"
 
 
 rule checks_stop_run:
@@ -43,15 +41,17 @@ rule checks:
     input:
         studies=expand("results/studies/{study}.nc", study=STUDY_NAMES),
         stop_run="results/checks/bottom_stop/run.h5",
-        code=checks_sources(),
+        code=CHECKS_SOURCES,
     output:
         json="results/checks.json",
         md="results/checks.md",
     log:
         "logs/checks.log",
+    params:
+        python=PYTHON,
     threads: 1
     resources:
         mem_mb=1000,
         runtime=10,
     shell:
-        "{PYTHON} -m paper_checks --results results --out {output.json} --md {output.md} > {log} 2>&1"
+        "{params.python} -m paper_checks --results results --out {output.json} --md {output.md} > {log} 2>&1"
