@@ -59,7 +59,9 @@ void compute_forces(World& w, Recorder* rec) {
   Disks& d = w.d;
   const Bumps& b = w.b;
   NeighborTable& t = w.table;
-  const ContactParams& p = w.cfg.law;
+  const ContactParams p = w.cfg.law;  // by value: stores through fx[j] cannot alias it
+  const std::int32_t* __restrict start = t.start.data();
+  const std::int32_t* __restrict nbr = t.nbr.data();
   const double mu = w.cfg.mu_disk, mub = w.cfg.mu_bump, dt = w.dt;
   const std::size_t n = d.n;
   double* __restrict fx = d.fx.data();
@@ -79,8 +81,8 @@ void compute_forces(World& w, Recorder* rec) {
   for (std::size_t i = 0; i < n; ++i) {
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wai = om[i] * rad[i], ai = rad[i];
     double fxi = 0, fyi = 0, tqi = 0;
-    for (std::int32_t k = t.start[i], e = t.start[i + 1]; k < e; ++k) {
-      const std::int32_t j = t.nbr[k];
+    for (std::int32_t k = start[i], e = start[i + 1]; k < e; ++k) {
+      const std::int32_t j = nbr[k];
       const double dx = x[j] - xi, dy = y[j] - yi, sum = ai + rad[j];
       const double r2 = dx * dx + dy * dy;
       double& h = kHist ? t.hist[k] : dummy;
