@@ -1,0 +1,43 @@
+"""The DAG of config/paper.yaml, and configs refused before any job runs."""
+import re
+
+import yaml
+from conftest import snakemake
+from plan_helpers import merged, plan_of
+
+
+def test_paper_dry_run_lists_every_simulation(workdir):
+    res = snakemake(["all", "-n", "--cores", "2"], workdir, timeout=300)
+    assert res.returncode == 0, res.stderr + res.stdout
+    out = res.stdout + res.stderr
+    # the "Job stats" table: job, count, min threads, max threads
+    counts = dict(re.findall(r"^(\w+)\s+(\d+)\s+\d+\s+\d+\s*$", out, re.M))
+    plan = plan_of(merged())
+    assert int(counts["simulate"]) == len(plan.runs) == 21
+    assert int(counts["build_kernel"]) == 1                 # a fresh clone builds the kernel
+    assert int(counts["reduce_run"]) == 21 and int(counts["make_study"]) == 9
+    assert int(counts["figure"]) == 21 and int(counts["page"]) == 1 and int(counts["checks"]) == 1
+    for rid in plan.runs:
+        assert f"results/runs/{rid}/run.h5" in out
+
+
+def _refused(workdir, override, *needles):
+    (workdir / "bad.yaml").write_text(yaml.safe_dump(override))
+    res = snakemake(["figures", "-n", "--cores", "1", "--configfile", "bad.yaml"], workdir, timeout=300)
+    text = res.stdout + res.stderr
+    assert res.returncode != 0
+    for n in needles:
+        assert n in text, text[-2000:]
+    assert not (workdir / "results").exists()
+
+
+def test_unknown_key_is_refused(workdir):
+    _refused(workdir, {"kernel": {"contact": {"mu_dsk": 0.1}}}, "mu_dsk")
+
+
+def test_bad_value_is_refused(workdir):
+    _refused(workdir, {"reduce": {"profile_positions": -3}}, "profile_positions", "-3")
+
+
+def test_bad_study_key_is_refused(workdir):
+    _refused(workdir, {"studies": {"mu": {"parameter": {"keys": ["contact.mu_dsk"]}}}}, "studies.mu", "mu_dsk")

@@ -1,0 +1,36 @@
+"""The whole smoke workflow from a fresh copy: builds the kernel, runs every study, draws every
+figure, the checks and the results page. Needs cmake and the kernel's build dependencies;
+skipped (with the build log's tail as the reason) only when the kernel cannot be built.
+Run alone with `-m smoke`; deselect with `-m "not smoke"`."""
+import shutil
+import time
+
+import matplotlib.image as mpimg
+import pytest
+import xarray as xr
+from conftest import snakemake
+
+pytestmark = pytest.mark.smoke
+
+
+def test_smoke_workflow_end_to_end(workdir):
+    if shutil.which("cmake") is None:
+        pytest.skip("cmake not installed: build/bin/shearcell cannot be built (run ./install.sh)")
+    t0 = time.time()
+    res = snakemake(["all", "--cores", "2", "--configfile", "config/smoke.yaml"], workdir, timeout=1800)
+    wall = time.time() - t0
+    build_log = workdir / "logs/build/kernel.log"
+    if res.returncode != 0 and not (workdir / "build/bin/shearcell").exists():
+        tail = build_log.read_text()[-1500:] if build_log.exists() else res.stderr[-1500:]
+        pytest.skip(f"the kernel could not be built:\n{tail}")
+    assert res.returncode == 0, res.stderr[-6000:]
+    print(f"smoke workflow (all, incl. kernel build): {wall:.0f} s")
+    for n in range(1, 22):
+        png, pdf = workdir / f"results/figures/fig{n:02d}.png", workdir / f"results/figures/fig{n:02d}.pdf"
+        img = mpimg.imread(png)
+        assert img.shape[0] > 100 and img.shape[1] > 100, png
+        assert pdf.read_bytes()[:4] == b"%PDF" and pdf.stat().st_size > 1000, pdf
+    for nc in (workdir / "results/studies").glob("*.nc"):
+        xr.open_dataset(nc, engine="h5netcdf").close()
+    page = (workdir / "results/index.md").read_text()
+    assert page.count("![Fig.") == 21 and "Paper checks" in page
