@@ -7,9 +7,6 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 SNAKEMAKE = "/usr/bin/snakemake"
-# What a fresh clone holds that the workflow needs (results/, build/, logs/ stay behind).
-SOURCES = ["workflow", "config", "figures", "shearcell_analysis", "paper_checks", "tests", "kernel",
-           "CMakeLists.txt", "docs"]
 
 
 def pytest_configure(config):
@@ -17,12 +14,14 @@ def pytest_configure(config):
 
 
 def copy_workflow(dest):
-    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", ".pytest_cache")
-    for name in SOURCES:
+    """What a fresh clone of the working tree holds: tracked and untracked-but-not-ignored
+    files (so results/, build/, logs/ stay behind)."""
+    files = subprocess.run(["git", "-C", str(ROOT), "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+                           capture_output=True, text=True, check=True).stdout.split("\0")
+    for name in filter(None, files):
         src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, dest / name, ignore=ignore)
-        elif src.exists():
+        if src.is_file():
+            (dest / name).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dest / name)
     return dest
 
