@@ -77,7 +77,7 @@ def profile_lines(ax, ds, var, values=None, semilog=False, fmt="{:g}", **kw):
                 continue
             y = ds[var].sel({dim: v}).values
             ax.plot(ds["r"], positive(y) if semilog else y, "o-", ms=3,
-                    label=f"{ds[dim].attrs.get('long_name', dim).split()[-1]} = {fmt.format(v)}", **kw)
+                    label=f"{dim} = {fmt.format(v)}", **kw)
         ax.legend(fontsize=8)
     if semilog:
         ax.set_yscale("log")

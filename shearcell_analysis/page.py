@@ -22,6 +22,11 @@ def wall_time(benchmark):
         return None
 
 
+def _demote(md):
+    """Nest the checks report's headings under this page's "Paper checks" section."""
+    return "\n".join("##" + line if line.startswith("#") else line for line in md.splitlines())
+
+
 def _fmt_time(s):
     if s is None:
         return "-"
@@ -41,7 +46,7 @@ def render(figures, studies, checks_md, benchmarks, profile, source):
     lines = [f"# shearcell results — profile `{profile}`", "",
              f"Source revision `{source}`. Every figure of Schöllmann, PRE 59, 889 (1999), rebuilt by "
              "`snakemake --cores all all`; run ids are hashes of the kernel configs "
-             "(`runs/<id>/config.json`).", "", "## Paper checks", "", checks_md.strip(), "", "## Figures", ""]
+             "(`runs/<id>/config.json`).", "", "## Paper checks", "", _demote(checks_md).strip(), "", "## Figures", ""]
     for n in sorted(figures):
         f = figures[n]
         lines += [f"### Fig. {int(n)}", "", caption(f["script"]), "",
