@@ -311,6 +311,9 @@ static void derive(Config& c) {
   if (c.snap_count > 0 && c.snap_interval < c.dt)
     throw ConfigError("output.snapshots.interval: " + fmt(c.snap_interval) +
                       " s is shorter than dt = " + fmt(c.dt) + " s");
+  if (c.snap_count > 0 && c.snap_start + (c.snap_count - 1) * c.snap_interval > c.shear_time * (1 + 1e-12))
+    throw ConfigError("output.snapshots: the last snapshot (" + fmt(c.snap_start + (c.snap_count - 1) * c.snap_interval) +
+                      " s after the start of shear) is after the end of shear (" + fmt(c.shear_time) + " s)");
   if (c.observables_interval < c.dt)
     throw ConfigError("output.observables_interval: shorter than dt = " + fmt(c.dt) + " s");
 
@@ -337,6 +340,7 @@ static void derive(Config& c) {
       for (const auto& s : c.species) area += s.count * M_PI * s.diameter * s.diameter / 4;
       (void)total;
     }
+    if (c.phi > 0) c.derived["phi_requested"] = c.phi;
     const double phi_geom = area / annulus;
     if (phi_geom > 0.9)
       throw ConfigError("species: the disks would cover " + fmt(phi_geom) +
@@ -387,7 +391,7 @@ static nlohmann::json to_json(const Config& c) {
       {"bottom_friction", {{"mu", c.mu_bottom}, {"v_reg", c.v_reg}}},
       {"walls", {{"enabled", c.walls_enabled}, {"inner", ring_json(c.inner)}, {"outer", ring_json(c.outer)}}},
       {"fill", {{"lattice_spacing", c.lattice_spacing}, {"initial_speed", c.initial_speed},
-                {"phi", c.phi > 0 ? json(c.phi) : json(nullptr)}, {"phi_definition", c.phi_definition}}},
+                {"phi", nullptr}, {"phi_definition", c.phi_definition}}},  // phi is applied: counts
       {"protocol", {{"compression_rate", c.compression_rate}, {"relax_time", c.relax_time},
                     {"shear_time", c.shear_time}}},
       {"numerics", {{"dt", c.dt}, {"integrator", in[static_cast<int>(c.integrator)]},

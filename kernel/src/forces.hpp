@@ -33,8 +33,8 @@ inline void wall_contacts(World& w, Recorder* rec, const Ring& ring, const std::
     }
     const double ux = x / r, uy = y / r, nx = side * ux, ny = side * uy;
     const double wx = -om * R * uy + vr * ux, wy = om * R * ux + vr * uy;  // wall surface velocity
-    const ContactForce cf = contact_force<NL, TL>(p, mu, nx, ny, delta, d.vx[i] - wx, d.vy[i] - wy,
-                                                  d.w[i] * ai, xi, dt);
+    const ContactForce cf = contact_force<NL, TL>(p, mu, nx, ny, delta, d.ux[i] - wx, d.uy[i] - wy,
+                                                  d.uw[i] * ai, xi, dt);
     const double Fx = -cf.fn * nx - cf.ft * ny, Fy = -cf.fn * ny + cf.ft * nx;
     d.fx[i] += Fx;
     d.fy[i] += Fy;
@@ -69,9 +69,9 @@ void compute_forces(World& w, Recorder* rec) {
   double* __restrict tq = d.tq.data();
   const double* __restrict x = d.x.data();
   const double* __restrict y = d.y.data();
-  const double* __restrict vx = d.vx.data();
-  const double* __restrict vy = d.vy.data();
-  const double* __restrict om = d.w.data();
+  const double* __restrict vx = d.ux.data();
+  const double* __restrict vy = d.uy.data();
+  const double* __restrict om = d.uw.data();
   const double* __restrict rad = d.radius.data();
   std::fill(fx, fx + n, 0.0);
   std::fill(fy, fy + n, 0.0);

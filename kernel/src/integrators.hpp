@@ -2,8 +2,11 @@
 // snapshot taken after `post` sees positions and full-step velocities of the same time.
 //
 //  Verlet (the paper's): velocity Verlet folded into one pass. The stored velocity is the
-//    half-step one, v(t - dt/2); forces see it, the output adds dt/2 a(t), and `advance`
-//    does the kick to v(t + dt/2) and the drift to x(t + dt) in one loop.
+//    half-step one, v(t - dt/2); the output adds dt/2 a(t), and `advance` does the kick to
+//    v(t + dt/2), the drift to x(t + dt) and predicts the velocity the next forces see,
+//    u(t + dt) = v(t + dt/2) + dt/2 a(t), in one loop. Without that prediction the
+//    dashpot lags half a step: e_n = 0.3 at t_c/dt = 60 came out 1.1% high, 4% off in t_c
+//    at e_n = 0.01.
 //  Euler: symplectic Euler, v += dt a(x, v); x += dt v (first order in the velocities).
 //  Gear: 5-value Gear predictor-corrector for second-order equations, corrector constants
 //    for velocity-dependent forces (3/16, 251/360, 1, 11/18, 1/6).
@@ -16,8 +19,12 @@
 
 namespace shearcell {
 
+struct Disks;
+inline void copy_velocities(Disks& d);
+
 struct VerletIntegrator {
   static constexpr const char* name = "verlet";
+  explicit VerletIntegrator(bool predict = true) : predict_(predict) {}
   void init(World& w) {  // forces at t = 0 already computed: v(0) -> v(-dt/2)
     kick(w, -0.5);
   }
@@ -39,6 +46,9 @@ struct VerletIntegrator {
     double* __restrict vx = d.vx.data();
     double* __restrict vy = d.vy.data();
     double* __restrict om = d.w.data();
+    double* __restrict px = d.ux.data();
+    double* __restrict py = d.uy.data();
+    double* __restrict pw = d.uw.data();
     const double* __restrict fx = d.fx.data();
     const double* __restrict fy = d.fy.data();
     const double* __restrict tq = d.tq.data();
@@ -46,14 +56,21 @@ struct VerletIntegrator {
     const double* __restrict ii = d.inv_inertia.data();
     double vmax2 = 0;
     for (std::size_t i = 0; i < d.n; ++i) {
-      const double ux = vx[i] + dt * fx[i] * im[i], uy = vy[i] + dt * fy[i] * im[i];
+      const double ax = fx[i] * im[i], ay = fy[i] * im[i], aw = tq[i] * ii[i];
+      const double ux = vx[i] + dt * ax, uy = vy[i] + dt * ay, uw = om[i] + dt * aw;
       vx[i] = ux;
       vy[i] = uy;
-      om[i] += dt * tq[i] * ii[i];
+      om[i] = uw;
       x[i] += dt * ux;
       y[i] += dt * uy;
+      if (predict_) {
+        px[i] = ux + 0.5 * dt * ax;
+        py[i] = uy + 0.5 * dt * ay;
+        pw[i] = uw + 0.5 * dt * aw;
+      }
       vmax2 = std::max(vmax2, ux * ux + uy * uy);
     }
+    if (!predict_) copy_velocities(d);
     w.search.add_disk_motion(std::sqrt(vmax2) * dt);
   }
   void kick(World& w, double frac) {
@@ -66,7 +83,14 @@ struct VerletIntegrator {
   }
   std::vector<double> state() const { return {}; }
   void restore(const std::vector<double>&) {}
+  bool predict_;
 };
+
+inline void copy_velocities(Disks& d) {
+  d.ux = d.vx;
+  d.uy = d.vy;
+  d.uw = d.w;
+}
 
 struct EulerIntegrator {
   static constexpr const char* name = "euler";
@@ -75,10 +99,10 @@ struct EulerIntegrator {
   void post(World&) {}
   double out_v(const World& w, std::size_t i, int c) const { return c == 0 ? w.d.vx[i] : w.d.vy[i]; }
   double out_w(const World& w, std::size_t i) const { return w.d.w[i]; }
-  void advance(World& w) { verlet_.advance(w); }  // the same kick-drift pass
+  void advance(World& w) { verlet_.advance(w); }  // the same kick-drift pass, no prediction
   std::vector<double> state() const { return {}; }
   void restore(const std::vector<double>&) {}
-  VerletIntegrator verlet_;
+  VerletIntegrator verlet_{false};
 };
 
 struct GearIntegrator {
@@ -112,6 +136,7 @@ struct GearIntegrator {
       bw[i] += h * cw[i];
       vmax2 = std::max(vmax2, d.vx[i] * d.vx[i] + d.vy[i] * d.vy[i]);
     }
+    copy_velocities(d);
     w.search.add_disk_motion(std::sqrt(vmax2) * h);
   }
   void post(World& w) {

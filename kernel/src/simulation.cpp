@@ -55,6 +55,18 @@ long Simulation::total_steps() const { return to_step(s_.end, w_.dt); }
 void Simulation::init() { stepper_->init(w_, s_); }
 void Simulation::advance(long steps) { stepper_->steps(w_, s_, steps); }
 
+ObservableRow Simulation::observe() {
+  const bool keep = rec_.want_contacts;
+  rec_.want_contacts = true;
+  record(false, true);
+  rec_.want_contacts = keep;
+  ObservableRow row = out_.obs.back();
+  out_.obs.pop_back();
+  out_.obs_step.pop_back();
+  out_.obs_time.pop_back();
+  return row;
+}
+
 void Simulation::record(bool snapshot, bool observable) {
   rec_.reset();
   stepper_->recorded_step(w_, s_, rec_, [&] {
@@ -214,7 +226,7 @@ void Simulation::write_checkpoint(const std::string& out) {
     b.pod(data_len_);
     b.pod(w_.step);
     const Disks& d = w_.d;
-    for (const auto* v : {&d.x, &d.y, &d.vx, &d.vy, &d.w, &d.fx, &d.fy, &d.tq}) b.vec(*v);
+    for (const auto* v : {&d.x, &d.y, &d.vx, &d.vy, &d.w, &d.ux, &d.uy, &d.uw, &d.fx, &d.fy, &d.tq}) b.vec(*v);
     for (const Ring* r : {&w_.inner, &w_.outer}) {
       b.pod(r->radius);
       b.pod(r->radial_speed);
@@ -247,7 +259,7 @@ void Simulation::read_checkpoint(const std::string& out) {
   w_.step = b.pod<long>();
   w_.t = static_cast<double>(w_.step) * w_.dt;
   Disks& d = w_.d;
-  for (auto* v : {&d.x, &d.y, &d.vx, &d.vy, &d.w, &d.fx, &d.fy, &d.tq}) b.vec(*v);
+  for (auto* v : {&d.x, &d.y, &d.vx, &d.vy, &d.w, &d.ux, &d.uy, &d.uw, &d.fx, &d.fy, &d.tq}) b.vec(*v);
   for (Ring* r : {&w_.inner, &w_.outer}) {
     r->radius = b.pod<double>();
     r->radial_speed = b.pod<double>();

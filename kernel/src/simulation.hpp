@@ -29,6 +29,9 @@ class Simulation {
   // For the benchmark: step without recording.
   void init();
   void advance(long steps);
+  // One recorded step; returns the observables of its instant (tests, diagnostics).
+  ObservableRow observe();
+  const Recorder& last_record() const { return rec_; }
   World& world() { return w_; }
   const Schedule& schedule() const { return s_; }
   long total_steps() const;

@@ -51,6 +51,7 @@ class StepperImpl final : public Stepper {
   void init(World& w, const Schedule& s) override {
     set_rings(w, s, w.t);
     w.search.build(w.d, w.b, w.inner, w.outer, w.table);
+    copy_velocities(w.d);
     compute_forces<NL, TL, BF, false>(w, nullptr);
     integ_.init(w);
   }

@@ -1,1 +1,15 @@
-
+find_package(GTest REQUIRED)
+add_executable(shearcell_tests
+  test_contact_law.cpp
+  test_collision.cpp
+  test_energy.cpp
+  test_oblique.cpp
+  test_walls.cpp
+  test_neighbors.cpp
+  test_resume.cpp
+  test_config.cpp)
+target_link_libraries(shearcell_tests PRIVATE shearcell_core GTest::gtest_main)
+target_compile_definitions(shearcell_tests PRIVATE SHEARCELL_BIN="$<TARGET_FILE:shearcell>")
+add_dependencies(shearcell_tests shearcell)
+include(GoogleTest)
+gtest_discover_tests(shearcell_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

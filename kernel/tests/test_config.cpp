@@ -1,0 +1,101 @@
+// Bad input is refused before any step runs, with a message naming the key and the reason;
+// the binary exits 2 for it.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "config.hpp"
+
+using namespace shearcell;
+using nlohmann::json;
+
+namespace {
+
+std::string error_of(const json& j) {
+  try {
+    parse_config(j);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_error(const json& j, const std::string& key, const std::string& reason) {
+  const std::string m = error_of(j);
+  EXPECT_EQ(m.rfind(key + ":", 0), 0u) << "message should start with '" << key << ":', got '" << m << "'";
+  EXPECT_NE(m.find(reason), std::string::npos) << "message should say '" << reason << "', got '" << m << "'";
+}
+
+}  // namespace
+
+TEST(Config, DefaultsAreTableTwo) {
+  const Config c = parse_config(json::object());
+  EXPECT_EQ(c.species[0].count + c.species[1].count, 2911);
+  EXPECT_DOUBLE_EQ(c.law.k_n, 352.1);
+  EXPECT_DOUBLE_EQ(c.law.gamma_n, 0.19);
+  EXPECT_NEAR(c.dt, 4.08e-5, 0.01e-5);  // t_c / 60 with t_c = 2.45 ms
+  EXPECT_NEAR(c.derived["pairs"]["small-small"]["t_c"].get<double>(), 2.45e-3, 1e-5);
+  EXPECT_NEAR(c.derived["phi_geometric"].get<double>(), 0.8038, 1e-4);
+}
+
+TEST(Config, ResolvedConfigIsItselfAValidConfig) {
+  const Config c = parse_config({{"contact", {{"e_n", 0.6}}}, {"fill", {{"phi", 0.824}}}});
+  const Config again = parse_config(c.resolved);
+  EXPECT_EQ(again.resolved, c.resolved);
+}
+
+TEST(Config, PaperPhiScalesTheDiskCount) {
+  const Config c = parse_config({{"fill", {{"phi", 0.811}}}});
+  EXPECT_EQ(c.species[0].count, 2511);
+  EXPECT_EQ(c.species[1].count, 400);
+  const Config d = parse_config({{"fill", {{"phi", 0.834}}}});
+  EXPECT_NEAR(d.species[0].count + d.species[1].count, 2911 * 0.834 / 0.811, 1.5);
+}
+
+TEST(Config, UnknownKey) { expect_error({{"contact", {{"k_m", 1}}}}, "contact.k_m", "unknown key"); }
+TEST(Config, WrongType) { expect_error({{"contact", {{"k_n", "stiff"}}}}, "contact.k_n", "must be a number"); }
+TEST(Config, MissingValue) {
+  expect_error({{"scene", "particles"}, {"particles", {{{"position", {0, 0}}}}}}, "particles[0].radius", "missing value");
+}
+TEST(Config, OutOfRange) { expect_error({{"contact", {{"e_n", 1.5}}}}, "contact.e_n", "must be in (0, 1]"); }
+TEST(Config, NotAChoice) { expect_error({{"numerics", {{"integrator", "rk4"}}}}, "numerics.integrator", "must be one of"); }
+TEST(Config, NegativeRadius) {
+  expect_error({{"scene", "particles"}, {"particles", {{{"position", {0, 0}}, {"radius", -0.001}}}}},
+               "particles[0].radius", "must be > 0");
+}
+TEST(Config, MoreDisksThanFit) { expect_error({{"species", {{{"count", 5000}}, {{"count", 400}}}}}, "species", "more disks than fit"); }
+TEST(Config, TimeStepTooCoarse) { expect_error({{"numerics", {{"tc_over_dt", 4}}}}, "numerics.tc_over_dt", "must be >= 5"); }
+TEST(Config, DtTooCoarse) { expect_error({{"numerics", {{"dt", 1e-3}}}}, "numerics.dt", "below 5"); }
+TEST(Config, OverdampedContact) { expect_error({{"contact", {{"gamma_n", 5.0}}}}, "contact.gamma_n", "critical damping"); }
+TEST(Config, SnapshotIntervalShorterThanDt) {
+  expect_error({{"output", {{"snapshots", {{"interval", 1e-6}}}}}}, "output.snapshots.interval", "shorter than dt");
+}
+TEST(Config, SnapshotsAfterTheEnd) {
+  expect_error({{"protocol", {{"shear_time", 10.0}}}}, "output.snapshots", "after the end of shear");
+}
+TEST(Config, LatticeTooTight) { expect_error({{"fill", {{"lattice_spacing", 0.005}}}}, "fill.lattice_spacing", "largest diameter"); }
+TEST(Config, BothGammaAndRestitution) { expect_error({{"contact", {{"gamma_n", 0.1}, {"e_n", 0.5}}}}, "contact.e_n", "not both"); }
+
+TEST(Cli, InvalidConfigExitsTwoWithTheKey) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto cfg = dir / "shearcell_bad.json", err = dir / "shearcell_bad.err", out = dir / "shearcell_bad.h5";
+  std::ofstream(cfg) << R"({"contact": {"k_n": -1}})";
+  std::filesystem::remove(out);
+  const std::string cmd = std::string(SHEARCELL_BIN) + " run " + cfg.string() + " -o " + out.string() + " 2> " + err.string();
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in(err);
+  const std::string msg((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(msg.find("contact.k_n: must be > 0"), std::string::npos) << msg;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, MalformedJsonExitsTwo) {
+  const auto cfg = std::filesystem::temp_directory_path() / "shearcell_malformed.json";
+  std::ofstream(cfg) << "{\"seed\": ";
+  const int status = std::system((std::string(SHEARCELL_BIN) + " validate " + cfg.string() + " 2>/dev/null").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+}
