@@ -2,6 +2,7 @@
 figure, the checks and the results page. Needs cmake and the kernel's build dependencies;
 skipped (with the build log's tail as the reason) only when the kernel cannot be built.
 Run alone with `-m smoke`; deselect with `-m "not smoke"`."""
+import re
 import shutil
 import time
 
@@ -34,3 +35,9 @@ def test_smoke_workflow_end_to_end(workdir):
         xr.open_dataset(nc, engine="h5netcdf").close()
     page = (workdir / "results/index.md").read_text()
     assert page.count("![Fig.") == 21 and "Paper checks" in page
+    # one more mu: exactly one new simulation, and only Fig. 5 is redrawn
+    (workdir / "more.yaml").write_text("studies:\n  mu:\n    parameter:\n      values: [1.0, 0.44, 0.2, 0.05, 0.6]\n")
+    dry = snakemake(["figures", "-n", "--cores", "2", "--configfile", "config/smoke.yaml", "more.yaml"], workdir)
+    stats = dict(re.findall(r"^(\w+)\s+(\d+)\s+\d+\s+\d+\s*$", dry.stdout, re.M))
+    assert stats.get("simulate") == "1" and stats.get("figure") == "1", dry.stdout[-3000:]
+    assert set(re.findall(r"wildcards: n=(\d\d)", dry.stdout)) == {"05"}

@@ -39,6 +39,16 @@ def kernel_sources():
     return sorted(files) + [f for f in ["CMakeLists.txt"] if Path(f).exists()]
 
 
+def analysis_sources():
+    """The reduction code: editing it re-reduces (never re-simulates)."""
+    return sorted(glob("shearcell_analysis/*.py"))
+
+
+def figure_helpers():
+    """Modules every figure script imports: editing them redraws the figures."""
+    return sorted(f for f in glob("figures/_*.py"))
+
+
 def run_config_text(wildcards):
     return json.dumps(PLAN.runs[wildcards.run_id], indent=2, sort_keys=True)
 

@@ -5,6 +5,7 @@ rule figure:
     input:
         unpack(figure_studies),
         script=figure_script,
+        helpers=figure_helpers(),
     output:
         pdf="results/figures/fig{n}.pdf",
         png="results/figures/fig{n}.png",

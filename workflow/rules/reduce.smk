@@ -3,7 +3,8 @@
 
 rule reduce_run:
     input:
-        "results/runs/{run_id}/run.h5",
+        run="results/runs/{run_id}/run.h5",
+        code=analysis_sources(),
     output:
         "results/reduced/{run_id}.nc",
     params:
@@ -21,7 +22,8 @@ rule reduce_run:
 
 rule make_study:
     input:
-        study_reduced,
+        runs=study_reduced,
+        code=analysis_sources(),
     output:
         "results/studies/{study}.nc",
     params:

@@ -10,6 +10,6 @@ from shearcell_analysis.studies import make_study  # noqa: E402
 
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)  # noqa: F821
 description = json.loads(snakemake.params.study)  # noqa: F821
-ds = make_study(list(snakemake.input), description)  # noqa: F821
+ds = make_study(list(snakemake.input.runs), description)  # noqa: F821
 write_netcdf(ds, snakemake.output[0])  # noqa: F821
-logging.info("wrote %s from %d runs", snakemake.output[0], len(snakemake.input))  # noqa: F821
+logging.info("wrote %s from %d runs", snakemake.output[0], len(snakemake.input.runs))  # noqa: F821
