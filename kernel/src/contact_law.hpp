@@ -50,7 +50,7 @@ inline double tangential_force(const ContactParams& p, double mu, double fn, dou
   } else if constexpr (TL == TangentialLaw::Regularized) {
     (void)xi; (void)dt;
     const double cap = mu * fn;
-    return -std::clamp(p.gamma_t * vt, -cap, cap);
+    return -std::min(std::max(p.gamma_t * vt, -cap), cap);
   } else if constexpr (TL == TangentialLaw::Coulomb) {
     (void)xi; (void)dt;
     return vt > 0.0 ? -mu * fn : (vt < 0.0 ? mu * fn : 0.0);

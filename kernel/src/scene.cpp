@@ -1,6 +1,7 @@
 #include "scene.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <random>
 
@@ -77,6 +78,16 @@ Schedule build_scene(World& w) {
       if (pts.size() >= labels.size()) break;
       rfill += a / 4;
     }
+    pts.resize(labels.size());
+    // Number the disks along a Morton curve: neighbours in space get nearby indices, so the
+    // force loop finds a disk's partners in cache (radius order made that 2x slower).
+    auto morton = [&](const std::pair<double, double>& p) {
+      const auto cx = static_cast<std::uint32_t>((p.first + rfill) / a), cy = static_cast<std::uint32_t>((p.second + rfill) / a);
+      std::uint64_t key = 0;
+      for (int b = 0; b < 16; ++b) key |= ((std::uint64_t(cx) >> b & 1) << (2 * b)) | ((std::uint64_t(cy) >> b & 1) << (2 * b + 1));
+      return key;
+    };
+    std::stable_sort(pts.begin(), pts.end(), [&](const auto& p, const auto& q) { return morton(p) < morton(q); });
     w.d.resize(labels.size());
     for (std::size_t i = 0; i < labels.size(); ++i) {
       const int sp = labels[i];
