@@ -43,7 +43,7 @@ definitions:
     description: a named parameter set that studies start from
     properties:
       schedule: {type: string, description: "name of a schedule", default: short}
-      set: {$ref: "#/definitions/overrides"}
+      set: {allOf: [{$ref: "#/definitions/overrides"}], description: "kernel keys this named run changes (dotted paths)", default: {}}
   study:
     type: object
     additionalProperties: false
@@ -53,7 +53,7 @@ definitions:
       description: {type: string, description: "what the study varies, in words", default: ""}
       from: {type: string, description: "named run (key of runs) whose parameters the study starts from", default: base}
       schedule: {type: [string, "null"], description: "schedule name; null: the named run's", default: null}
-      set: {$ref: "#/definitions/overrides"}
+      set: {allOf: [{$ref: "#/definitions/overrides"}], description: "kernel keys every point of the study changes (dotted paths)", default: {}}
       parameter:
         type: object
         additionalProperties: false
@@ -74,7 +74,7 @@ definitions:
               additionalProperties: false
               properties:
                 value: {type: number, description: "the value this case applies to", default: 0}
-                set: {$ref: "#/definitions/overrides"}
+                set: {allOf: [{$ref: "#/definitions/overrides"}], description: "extra kernel keys for this value (dotted paths)", default: {}}
 properties:
   profile: {type: string, description: "name of this config (paper, smoke); written into every reduced file", default: paper}
   kernel:

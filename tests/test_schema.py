@@ -1,0 +1,38 @@
+"""Every key of the workflow's config schemas has a description and a default."""
+from conftest import ROOT
+
+from shearcell_analysis.plan import load_yaml
+
+# The wall definition is shared by both rings, whose own radius/omega defaults differ
+# (inner 0.1032 m at 0.1 s-1, outer 0.2524 m at rest): those defaults sit where it is used.
+EXEMPT_DEFAULT = {("kernel", "definitions/wall", "radius"), ("kernel", "definitions/wall", "omega")}
+
+
+def walk(schema, where, found):
+    if isinstance(schema, dict):
+        for name, sub in schema.get("properties", {}).items():
+            found.append((where, name, sub))
+        for key, sub in schema.items():
+            if key == "properties":
+                for name, s in sub.items():
+                    walk(s, f"{where}/{name}", found)
+            elif isinstance(sub, (dict, list)):
+                walk(sub, f"{where}/{key}" if key == "definitions" or where.endswith("definitions") else where, found)
+    elif isinstance(schema, list):
+        for s in schema:
+            walk(s, where, found)
+    return found
+
+
+def test_every_key_has_description_and_default():
+    for tag, name in (("config", "config.schema.yaml"), ("kernel", "kernel.schema.yaml")):
+        schema = load_yaml(str(ROOT / "workflow" / "schemas" / name))
+        keys = walk(schema, "", [])
+        assert len(keys) > 30
+        for where, key, sub in keys:
+            assert "description" in sub, (tag, where, key)
+            if (tag, where.strip("/"), key) not in EXEMPT_DEFAULT:
+                assert "default" in sub, (tag, where, key)
+    # and the schemas refuse unknown keys in every object they define
+    text = (ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text()
+    assert text.count("additionalProperties: false") >= 6
