@@ -41,14 +41,19 @@ def ring_area_fraction(centre_dist, radius, edges):
     h = edges[1] - edges[0]
     nbins = edges.size - 1
     span = int(np.ceil(2 * a.max() / h)) + 2
-    k0 = np.floor((c - a - edges[0]) / h).astype(int)            # an edge at or below c - a
-    ks = k0[:, None] + np.arange(span + 1)[None, :]
-    Rk = edges[0] + ks * h
-    inside = area_inside(c[:, None], a[:, None], np.maximum(Rk, 0.0))
-    ring = np.diff(inside, axis=1)                                 # area in ring ks[:, :-1]
-    rings = ks[:, :-1]
-    ok = (rings >= 0) & (rings < nbins)
-    total = np.bincount(rings[ok], weights=ring[ok], minlength=nbins)
+    total = np.zeros(nbins)
+    # in chunks: the reference run has ~10^6 disk samples times ~30 edges each
+    chunk = max(1, 2_000_000 // (span + 1))
+    for lo in range(0, c.size, chunk):
+        cc, aa = c[lo:lo + chunk], a[lo:lo + chunk]
+        k0 = np.floor((cc - aa - edges[0]) / h).astype(int)        # an edge at or below c - a
+        ks = k0[:, None] + np.arange(span + 1)[None, :]
+        Rk = edges[0] + ks * h
+        inside = area_inside(cc[:, None], aa[:, None], np.maximum(Rk, 0.0))
+        ring = np.diff(inside, axis=1)                              # area in ring ks[:, :-1]
+        rings = ks[:, :-1]
+        ok = (rings >= 0) & (rings < nbins)
+        total += np.bincount(rings[ok], weights=ring[ok], minlength=nbins)
     ring_area = np.pi * (edges[1:] ** 2 - edges[:-1] ** 2)
     return total / (n_snap * ring_area)
 
