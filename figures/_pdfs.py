@@ -3,6 +3,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 from _common import save
 
+# "bimodal with peaks at v_t = 0 and about 0.6" next to the wheel (paper, Sec. IV C)
+EXPERIMENT_VT_PEAKS_R1 = (0.0, 0.6)
+
 
 def pdf_figure(ds, stem, semilog):
     fig, axes = plt.subplots(1, 3, figsize=(11, 3.6), constrained_layout=True)
@@ -11,6 +14,10 @@ def pdf_figure(ds, stem, semilog):
         for rv in ds["r_pdf"].values:
             y = ds[var].sel(r_pdf=rv).values
             ax.plot(ds[dim], np.where(y > 0, y, np.nan) if semilog else y, "-", label=f"r = {rv:g}")
+        if var == "pdf_vt":
+            # the only experimental numbers of these figures, from the text (Sec. IV C)
+            for k, x in enumerate(EXPERIMENT_VT_PEAKS_R1):
+                ax.axvline(x, color="0.5", ls=":", lw=1, label="experiment r = 1: peaks (text)" if k == 0 else None)
         if semilog:
             ax.set_yscale("log")
         ax.set_xlabel(name)
