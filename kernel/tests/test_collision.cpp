@@ -17,11 +17,11 @@ struct Measured {
   Collision exact;
 };
 
-Measured collide(double e_n, double tc_over_dt, const char* law = "paper") {
+Measured collide(double e_n, double tc_over_dt, const char* law = "paper", const char* integrator = "verlet") {
   const double v0 = 0.01, gap = 2e-4;
   const nlohmann::json contact = {{"e_n", e_n}, {"normal_law", law}, {"tangential_law", "none"}};
   nlohmann::json cfg = particles_config({{-kSmallRadius - gap, 0, v0}, {kSmallRadius + gap, 0, -v0}}, contact, 0.1);
-  cfg["numerics"] = {{"tc_over_dt", tc_over_dt}};
+  cfg["numerics"] = {{"tc_over_dt", tc_over_dt}, {"integrator", integrator}};
   Simulation sim(parse_config(cfg));
   World& w = sim.world();
   sim.init();
@@ -84,4 +84,18 @@ TEST(HeadOn, TableTwoParametersGiveThePapersNumbers) {
   EXPECT_NEAR(lin.t_c, 2.45e-3, 0.01e-3);
   EXPECT_NEAR(lin.e_n, 0.28, 0.005);
   EXPECT_NEAR(gamma_for_restitution(352.1, lin.e_n, kSmallMass / 2), 0.19, 1e-12);
+}
+
+// Every integrator against the same analytic collision. Measured at t_c/dt = 60, e_n = 0.3:
+// Verlet +0.5% in e_n, +0.25% in t_c; Gear +0.6%, +0.2%; symplectic Euler +1.1%, -1.0%.
+// Without damping (e_n = 1) all three give the oscillator's half period.
+TEST(HeadOn, EveryIntegratorMatchesTheAnalyticCollision) {
+  for (const char* integ : {"verlet", "gear", "euler"}) {
+    const Measured m = collide(0.3, 60, "paper", integ);
+    EXPECT_NEAR(m.e_n / m.exact.e_n, 1.0, 0.015) << integ << ": e_n " << m.e_n << " vs " << m.exact.e_n;
+    EXPECT_NEAR(m.t_c / m.exact.t_c, 1.0, 0.015) << integ << ": t_c " << m.t_c << " vs " << m.exact.t_c;
+    const Measured el = collide(1.0, 60, "paper", integ);
+    EXPECT_NEAR(el.e_n, 1.0, 0.002) << integ << " elastic";
+    EXPECT_NEAR(el.t_c / el.exact.t_c, 1.0, 0.01) << integ << " elastic";
+  }
 }
