@@ -59,10 +59,15 @@ def param_dim(ds):
     return name if name in ds.dims else None
 
 
+# Below this a normalised velocity means "at rest" (bottom friction stops disks exactly, leaving
+# 1e-200-ish round-off): such points would stretch a log axis over hundreds of decades.
+REST_FLOOR = 1e-8
+
+
 def positive(y):
-    """Semilog axes cannot show v_t <= 0 (far-field noise): mask it, as the paper's plots do."""
+    """Semilog axes cannot show v_t <= 0 (far-field noise) or resting disks: mask them."""
     y = np.asarray(y, float)
-    return np.where(y > 0, y, np.nan)
+    return np.where(y > REST_FLOOR, y, np.nan)
 
 
 def profile_lines(ax, ds, var, values=None, semilog=False, fmt="{:g}", **kw):
@@ -76,8 +81,10 @@ def profile_lines(ax, ds, var, values=None, semilog=False, fmt="{:g}", **kw):
             if values is not None and not np.any(np.isclose(v, values)):
                 continue
             y = ds[var].sel({dim: v}).values
-            ax.plot(ds["r"], positive(y) if semilog else y, "o-", ms=3,
-                    label=f"{dim} = {fmt.format(v)}", **kw)
+            shown = positive(y) if semilog else y
+            at_rest = semilog and not np.isfinite(shown).any()
+            ax.plot(ds["r"], shown, "o-", ms=3,
+                    label=f"{dim} = {fmt.format(v)}" + (f" (at rest: all < {REST_FLOOR:g})" if at_rest else ""), **kw)
         ax.legend(fontsize=8)
     if semilog:
         ax.set_yscale("log")
