@@ -334,11 +334,9 @@ static void derive(Config& c) {
         target = c.phi * (ref_area / ref_annulus) / kPaperPhi;
       }
       const double scale = target * annulus / area;
-      int total = 0;
-      for (auto& s : c.species) total += (s.count = static_cast<int>(std::lround(s.count * scale)));
+      for (auto& s : c.species) s.count = static_cast<int>(std::lround(s.count * scale));
       area = 0;
       for (const auto& s : c.species) area += s.count * M_PI * s.diameter * s.diameter / 4;
-      (void)total;
     }
     if (c.phi > 0) c.derived["phi_requested"] = c.phi;
     const double phi_geom = area / annulus;
