@@ -6,6 +6,7 @@ import numpy as np
 
 from . import quantity
 from .bands import band_value, source_profile
+from .fluctuations import pdf_at
 from .. import experiment
 from ..model import NotComputable, Profile, Scalar
 from ..results import STUDIES
@@ -24,14 +25,7 @@ def experiment_profile_distance(res, src, figure, var="vt_mean"):
 
 @quantity("pdf_curve")
 def pdf_curve(res, study, var, r_pdf, select=None):
-    da = res.var(study, var, select)
-    if "r_pdf" not in da.dims:
-        raise NotComputable(f"{var} has no r_pdf dim")
-    rp = np.asarray(da["r_pdf"].values, float)
-    hit = np.flatnonzero(np.isclose(rp, r_pdf))
-    if hit.size == 0:
-        raise NotComputable(f"{var}: r_pdf = {r_pdf} not among {rp.tolist()}")
-    p = da.isel(r_pdf=int(hit[0]))
+    p = pdf_at(res, study, var, r_pdf, select)
     c = np.asarray(p[p.dims[0]].values, float)
     return Profile(c, np.nan_to_num(np.asarray(p.values, float)))
 

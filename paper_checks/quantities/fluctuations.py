@@ -34,8 +34,8 @@ def rms_over_mean(res, src, r_range):
                   {"points": int(np.count_nonzero(sel))})
 
 
-def pdf_moments(res, study, var, r_pdf, select=None):
-    """Mean, variance and excess kurtosis of the binned density p(x) at ring r_pdf."""
+def pdf_at(res, study, var, r_pdf, select=None):
+    """The binned density `var` of a study at the ring r_pdf (a DataArray over its bins)."""
     da = res.var(study, var, select)
     if "r_pdf" not in da.dims:
         raise NotComputable(f"{var} has no r_pdf dim")
@@ -43,7 +43,12 @@ def pdf_moments(res, study, var, r_pdf, select=None):
     hit = np.flatnonzero(np.isclose(rp, r_pdf))
     if hit.size == 0:
         raise NotComputable(f"{var}: r_pdf = {r_pdf} not among {rp.tolist()}")
-    p = da.isel(r_pdf=int(hit[0]))
+    return da.isel(r_pdf=int(hit[0]))
+
+
+def pdf_moments(res, study, var, r_pdf, select=None):
+    """Mean, variance and excess kurtosis of the binned density p(x) at ring r_pdf."""
+    p = pdf_at(res, study, var, r_pdf, select)
     if p.ndim != 1:
         raise NotComputable(f"{var}: expected one bin dim, got {p.dims}")
     bins = p.dims[0]
