@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # -ffp-contract=off: results must not depend on whether the compiler fuses a*b+c.
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=x86-64-v3 -fno-math-errno -fno-trapping-math -ffp-contract=off")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=x86-64-v3 -fno-math-errno -fno-trapping-math -ffp-contract=off -fno-tree-slp-vectorize")
 add_compile_options(-Wall -Wextra)
 
 find_package(HDF5 REQUIRED COMPONENTS C)

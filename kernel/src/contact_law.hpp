@@ -13,9 +13,11 @@
 //   The force on i is  -f_n n + f_t t;  on j the opposite. Torques: a_i f_t on i, a_j f_t on j.
 // In 2-D the tangential direction is a scalar along t, so a spring kept as a scalar stays
 // tangential as the contact turns.
+//
+// T is double (one contact) or V4 (four contacts, simd4.hpp); the code is branch-free so
+// that both evaluate the same operations in the same order.
 #pragma once
-#include <algorithm>
-#include <cmath>
+#include "simd4.hpp"
 
 namespace shearcell {
 
@@ -29,58 +31,67 @@ struct ContactParams {
   double k_t = 0.0;
 };
 
-template <NormalLaw NL>
-inline double normal_force(const ContactParams& p, double delta, double vn) {
-  const double el = p.k_n * delta;
-  const double total = el + p.gamma_n * vn;
+template <NormalLaw NL, class T>
+inline T normal_force(const ContactParams& p, T delta, T vn) {
+  const T el = T(p.k_n) * delta;
+  const T total = el + T(p.gamma_n) * vn;
   if constexpr (NL == NormalLaw::Paper) {
-    return total < 0.0 ? el : total;
+    return select(total < T(0.0), el, total);
   } else {
-    return total < 0.0 ? 0.0 : total;
+    return select(total < T(0.0), T(0.0), total);
   }
 }
 
 // xi is the contact's spring elongation; it is read and written only by the Spring law.
-template <TangentialLaw TL>
-inline double tangential_force(const ContactParams& p, double mu, double fn, double vt,
-                               double& xi, double dt) {
+template <TangentialLaw TL, class T>
+inline T tangential_force(const ContactParams& p, double mu, T fn, T vt, T& xi, double dt) {
   if constexpr (TL == TangentialLaw::None) {
     (void)p; (void)mu; (void)fn; (void)vt; (void)xi; (void)dt;
-    return 0.0;
+    return T(0.0);
   } else if constexpr (TL == TangentialLaw::Regularized) {
     (void)xi; (void)dt;
-    const double cap = mu * fn;
-    return -std::min(std::max(p.gamma_t * vt, -cap), cap);
+    const T cap = T(mu) * fn;
+    return -vmin(vmax(T(p.gamma_t) * vt, -cap), cap);
   } else if constexpr (TL == TangentialLaw::Coulomb) {
     (void)xi; (void)dt;
-    return vt > 0.0 ? -mu * fn : (vt < 0.0 ? mu * fn : 0.0);
+    const T c = T(mu) * fn;
+    return select(vt > T(0.0), -c, select(vt < T(0.0), c, T(0.0)));
   } else {
-    xi += vt * dt;
-    const double cap = mu * fn;
-    const double f = -p.k_t * xi;
-    if (std::abs(f) <= cap) return f;
-    const double s = xi > 0.0 ? 1.0 : -1.0;
-    xi = s * cap / p.k_t;
-    return -s * cap;
+    xi = xi + vt * T(dt);
+    const T cap = T(mu) * fn;
+    const T f = -T(p.k_t) * xi;
+    const auto slips = vabs(f) > cap;
+    const T s = select(xi > T(0.0), T(1.0), T(-1.0));
+    xi = select(slips, s * cap / T(p.k_t), xi);
+    return select(slips, -s * cap, f);
   }
 }
 
-struct ContactForce {
-  double fn;  // normal force magnitude, repulsive >= 0
-  double ft;  // tangential force on i along t
+template <class T>
+struct ContactForceT {
+  T fn;  // normal force magnitude, repulsive >= 0
+  T ft;  // tangential force on i along t
 };
+using ContactForce = ContactForceT<double>;
 
 // One contact: unit normal n from i towards j, overlap delta > 0, relative velocity of the
 // centres (v_i - v_j) and the spin term w_i a_i + w_j a_j (for a wall: its surface speed is
 // folded into v_j and the term is w_i a_i).
-template <NormalLaw NL, TangentialLaw TL>
-inline ContactForce contact_force(const ContactParams& p, double mu, double nx, double ny,
-                                  double delta, double vx, double vy, double spin_term,
-                                  double& xi, double dt) {
-  const double vn = vx * nx + vy * ny;
-  const double vt = -vx * ny + vy * nx + spin_term;
-  const double fn = normal_force<NL>(p, delta, vn);
-  const double ft = tangential_force<TL>(p, mu, fn, vt, xi, dt);
+// T is deduced from xi alone, so that plain numbers can be passed for the rest.
+template <class T>
+struct Same {
+  using type = T;
+};
+
+template <NormalLaw NL, TangentialLaw TL, class T>
+inline ContactForceT<T> contact_force(const ContactParams& p, double mu, typename Same<T>::type nx,
+                                      typename Same<T>::type ny, typename Same<T>::type delta,
+                                      typename Same<T>::type vx, typename Same<T>::type vy,
+                                      typename Same<T>::type spin_term, T& xi, double dt) {
+  const T vn = vx * nx + vy * ny;
+  const T vt = -vx * ny + vy * nx + spin_term;
+  const T fn = normal_force<NL>(p, delta, vn);
+  const T ft = tangential_force<TL>(p, mu, fn, vt, xi, dt);
   return {fn, ft};
 }
 

@@ -1,5 +1,5 @@
-// The force pass of one step: disk-disk pairs from the half table, disk-bump pairs,
-// disks on the smooth rings, and the bottom friction of Eq. 7. One instantiation per
+// The force pass of one step: disk-disk pairs from the half table (pair_pass.hpp), disk-bump
+// pairs, disks on the smooth rings, and the bottom friction of Eq. 7. One instantiation per
 // combination of laws, picked once before the time loop (stepper.cpp), so the inner loops
 // carry no per-contact dispatch; REC adds the bookkeeping of recording steps.
 #pragma once
@@ -7,13 +7,14 @@
 #include <cmath>
 
 #include "contact_law.hpp"
+#include "pair_pass.hpp"
 #include "world.hpp"
 
 namespace shearcell {
 
 template <NormalLaw NL, TangentialLaw TL, bool REC>
-inline void wall_contacts(World& w, Recorder* rec, const Ring& ring, const std::vector<std::int32_t>& list,
-                          std::vector<double>& hist, PartnerKind kind) {
+inline void wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& ring,
+                          const std::vector<std::int32_t>& list, std::vector<double>& hist, PartnerKind kind) {
   constexpr bool kHist = TL == TangentialLaw::Spring;
   Disks& d = w.d;
   const ContactParams& p = w.cfg.law;
@@ -36,9 +37,9 @@ inline void wall_contacts(World& w, Recorder* rec, const Ring& ring, const std::
     const ContactForce cf = contact_force<NL, TL>(p, mu, nx, ny, delta, d.ux[i] - wx, d.uy[i] - wy,
                                                   d.uw[i] * ai, xi, dt);
     const double Fx = -cf.fn * nx - cf.ft * ny, Fy = -cf.fn * ny + cf.ft * nx;
-    d.fx[i] += Fx;
-    d.fy[i] += Fy;
-    d.tq[i] += ai * cf.ft;
+    F[i].fx += Fx;
+    F[i].fy += Fy;
+    F[i].tq += ai * cf.ft;
     maxd = std::max(maxd, delta);
     if constexpr (REC) {
       const double cx = x + ai * nx, cy = y + ai * ny;
@@ -53,6 +54,15 @@ inline void wall_contacts(World& w, Recorder* rec, const Ring& ring, const std::
   w.max_delta = maxd;
 }
 
+// Eq. 7 as a drag coefficient c (force = -c v): mu_b G / |v|, regularised below v_reg and
+// capped at m / dt so that friction stops a disk but never reverses it; a disk at rest
+// feels nothing.
+template <class T>
+inline T bottom_friction(T vx, T vy, T mug, T m_over_dt, double vreg) {
+  const T speed = vsqrt(vx * vx + vy * vy);
+  return vmin(mug / vmax(speed, T(vreg)), m_over_dt);
+}
+
 template <NormalLaw NL, TangentialLaw TL, bool BF, bool REC>
 void compute_forces(World& w, Recorder* rec) {
   constexpr bool kHist = TL == TangentialLaw::Spring;
@@ -60,8 +70,6 @@ void compute_forces(World& w, Recorder* rec) {
   const Bumps& b = w.b;
   NeighborTable& t = w.table;
   const ContactParams p = w.cfg.law;  // by value: stores through fx[j] cannot alias it
-  const std::int32_t* __restrict start = t.start.data();
-  const std::int32_t* __restrict nbr = t.nbr.data();
   const double mu = w.cfg.mu_disk, mub = w.cfg.mu_bump, dt = w.dt;
   const std::size_t n = d.n;
   double* __restrict fx = d.fx.data();
@@ -73,96 +81,95 @@ void compute_forces(World& w, Recorder* rec) {
   const double* __restrict vy = d.uy.data();
   const double* __restrict om = d.uw.data();
   const double* __restrict rad = d.radius.data();
-  std::fill(fx, fx + n, 0.0);
-  std::fill(fy, fy + n, 0.0);
-  std::fill(tq, tq + n, 0.0);
-  double maxd = 0;
+  w.pairs.pack(d);
+  const PackedDisk* __restrict P = w.pairs.disk.data();
+  PackedForce* __restrict F = w.pairs.force.data();
+  double maxd;
+  if constexpr (REC) {
+    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, t.row.data(), t.nbr.data(), kHist ? t.hist.data() : nullptr,
+                             t.nbr.size(), [&](const PairRecord& c) {
+                               rec->elastic_energy += 0.5 * p.k_n * c.delta * c.delta;
+                               rec->max_overlap = std::max(rec->max_overlap, c.delta);
+                               ++rec->n_contacts;
+                               if (rec->want_contacts)
+                                 rec->rows.push_back({c.i, c.j, kDisk, float(c.nx), float(c.ny), float(c.fn), float(c.ft)});
+                             });
+  } else {
+    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, t.row.data(), t.nbr.data(), kHist ? t.hist.data() : nullptr,
+                             t.nbr.size(), NoRecord{});
+  }
+  maxd = std::max(maxd, 0.0);
+  // Disk-bump entries are few (~0.1 per disk) and mostly touching: a plain branchy loop.
   double dummy = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wai = om[i] * rad[i], ai = rad[i];
-    double fxi = 0, fyi = 0, tqi = 0;
-    for (std::int32_t k = start[i], e = start[i + 1]; k < e; ++k) {
-      const std::int32_t j = nbr[k];
-      const double dx = x[j] - xi, dy = y[j] - yi, sum = ai + rad[j];
-      const double r2 = dx * dx + dy * dy;
-      double& h = kHist ? t.hist[k] : dummy;
-      if (r2 >= sum * sum) {
-        if constexpr (kHist) h = 0;
-        continue;
-      }
-      const double dist = std::sqrt(r2), inv = 1.0 / dist;
-      const double nx = dx * inv, ny = dy * inv, delta = sum - dist;
-      const ContactForce cf = contact_force<NL, TL>(p, mu, nx, ny, delta, vxi - vx[j], vyi - vy[j],
-                                                    wai + om[j] * rad[j], h, dt);
-      const double Fx = -cf.fn * nx - cf.ft * ny, Fy = -cf.fn * ny + cf.ft * nx;
-      fxi += Fx;
-      fyi += Fy;
-      tqi += ai * cf.ft;
-      fx[j] -= Fx;
-      fy[j] -= Fy;
-      tq[j] += rad[j] * cf.ft;
-      maxd = std::max(maxd, delta);
-      if constexpr (REC) {
-        rec->elastic_energy += 0.5 * p.k_n * delta * delta;
-        rec->max_overlap = std::max(rec->max_overlap, delta);
-        ++rec->n_contacts;
-        if (rec->want_contacts)
-          rec->rows.push_back({static_cast<std::int32_t>(i), j, kDisk, float(nx), float(ny), float(cf.fn), float(cf.ft)});
+  for (std::size_t k = 0; k < t.bnbr.size(); ++k) {
+    const std::int32_t i = t.brow[k], j = t.bnbr[k];
+    const double xi = x[i], yi = y[i], ai = rad[i];
+    const double dx = b.x[j] - xi, dy = b.y[j] - yi, aj = b.radius[j], sum = ai + aj;
+    const double r2 = dx * dx + dy * dy;
+    double& h = kHist ? t.bhist[k] : dummy;
+    if (r2 >= sum * sum) {
+      if constexpr (kHist) h = 0;
+      continue;
+    }
+    const double dist = std::sqrt(r2), inv = 1.0 / dist;
+    const double nx = dx * inv, ny = dy * inv, delta = sum - dist;
+    const ContactForce cf = contact_force<NL, TL>(p, mub, nx, ny, delta, vx[i] - b.vx[j], vy[i] - b.vy[j],
+                                                  om[i] * ai + b.w[j] * aj, h, dt);
+    const double Fx = -cf.fn * nx - cf.ft * ny, Fy = -cf.fn * ny + cf.ft * nx;
+    F[i].fx += Fx;
+    F[i].fy += Fy;
+    F[i].tq += ai * cf.ft;
+    maxd = std::max(maxd, delta);
+    if constexpr (REC) {
+      const bool inner = static_cast<std::size_t>(j) < b.n_inner;
+      const double cx = xi + ai * nx, cy = yi + ai * ny;
+      (inner ? rec->torque_inner : rec->torque_outer) += -(cx * Fy - cy * Fx);
+      rec->elastic_energy += 0.5 * p.k_n * delta * delta;
+      rec->max_overlap = std::max(rec->max_overlap, delta);
+      ++rec->n_contacts;
+      if (rec->want_contacts) {
+        const auto jj = inner ? j : j - static_cast<std::int32_t>(b.n_inner);
+        rec->rows.push_back({i, jj, inner ? kInnerBump : kOuterBump, float(nx), float(ny), float(cf.fn), float(cf.ft)});
       }
     }
-    for (std::int32_t k = t.bstart[i], e = t.bstart[i + 1]; k < e; ++k) {
-      const std::int32_t j = t.bnbr[k];
-      const double dx = b.x[j] - xi, dy = b.y[j] - yi, aj = b.radius[j], sum = ai + aj;
-      const double r2 = dx * dx + dy * dy;
-      double& h = kHist ? t.bhist[k] : dummy;
-      if (r2 >= sum * sum) {
-        if constexpr (kHist) h = 0;
-        continue;
-      }
-      const double dist = std::sqrt(r2), inv = 1.0 / dist;
-      const double nx = dx * inv, ny = dy * inv, delta = sum - dist;
-      const ContactForce cf = contact_force<NL, TL>(p, mub, nx, ny, delta, vxi - b.vx[j], vyi - b.vy[j],
-                                                    wai + b.w[j] * aj, h, dt);
-      const double Fx = -cf.fn * nx - cf.ft * ny, Fy = -cf.fn * ny + cf.ft * nx;
-      fxi += Fx;
-      fyi += Fy;
-      tqi += ai * cf.ft;
-      maxd = std::max(maxd, delta);
-      if constexpr (REC) {
-        const bool inner = static_cast<std::size_t>(j) < b.n_inner;
-        const double cx = xi + ai * nx, cy = yi + ai * ny;
-        (inner ? rec->torque_inner : rec->torque_outer) += -(cx * Fy - cy * Fx);
-        rec->elastic_energy += 0.5 * p.k_n * delta * delta;
-        rec->max_overlap = std::max(rec->max_overlap, delta);
-        ++rec->n_contacts;
-        if (rec->want_contacts) {
-          const auto jj = inner ? j : j - static_cast<std::int32_t>(b.n_inner);
-          rec->rows.push_back({static_cast<std::int32_t>(i), jj, inner ? kInnerBump : kOuterBump,
-                               float(nx), float(ny), float(cf.fn), float(cf.ft)});
-        }
-      }
-    }
-    fx[i] += fxi;
-    fy[i] += fyi;
-    tq[i] += tqi;
   }
   w.max_delta = maxd;
   if (w.cfg.walls_enabled) {
-    wall_contacts<NL, TL, REC>(w, rec, w.inner, t.win, t.win_hist, kInnerWall);
-    wall_contacts<NL, TL, REC>(w, rec, w.outer, t.wout, t.wout_hist, kOuterWall);
+    wall_contacts<NL, TL, REC>(w, rec, F, w.inner, t.win, t.win_hist, kInnerWall);
+    wall_contacts<NL, TL, REC>(w, rec, F, w.outer, t.wout, t.wout_hist, kOuterWall);
   }
-  if constexpr (BF) {
-    // Eq. 7, regularised below v_reg and capped at m v / dt so that friction stops a disk
-    // but never reverses it; a disk at rest feels nothing.
-    const double vreg = w.cfg.v_reg;
-    const double* __restrict mug = w.mu_g.data();
-    const double* __restrict mdt = w.m_over_dt.data();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double speed = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i]);
-      const double c = std::min(mug[i] / std::max(speed, vreg), mdt[i]);
-      fx[i] -= c * vx[i];
-      fy[i] -= c * vy[i];
+  // Back to the arrays the integrators read, adding the bottom friction on the way.
+  const double vreg = w.cfg.v_reg;
+  const double* __restrict mug = w.mu_g.data();
+  const double* __restrict mdt = w.m_over_dt.data();
+  std::size_t i = 0;
+#if defined(SHEARCELL_SIMD4)
+  for (; i + 4 <= n; i += 4) {
+    __m256d gx, gy, gt, pad;
+    pair_detail::transpose4(_mm256_load_pd(&F[i].fx), _mm256_load_pd(&F[i + 1].fx), _mm256_load_pd(&F[i + 2].fx),
+                            _mm256_load_pd(&F[i + 3].fx), gx, gy, gt, pad);
+    V4 Gx = gx, Gy = gy;
+    if constexpr (BF) {
+      const V4 ux = _mm256_loadu_pd(vx + i), uy = _mm256_loadu_pd(vy + i);
+      const V4 c = bottom_friction(ux, uy, V4(_mm256_loadu_pd(mug + i)), V4(_mm256_loadu_pd(mdt + i)), vreg);
+      Gx = Gx - c * ux;
+      Gy = Gy - c * uy;
     }
+    _mm256_storeu_pd(fx + i, Gx.v);
+    _mm256_storeu_pd(fy + i, Gy.v);
+    _mm256_storeu_pd(tq + i, gt);
+  }
+#endif
+  for (; i < n; ++i) {
+    double gx = F[i].fx, gy = F[i].fy;
+    if constexpr (BF) {
+      const double c = bottom_friction(vx[i], vy[i], mug[i], mdt[i], vreg);
+      gx = gx - c * vx[i];
+      gy = gy - c * vy[i];
+    }
+    fx[i] = gx;
+    fy[i] = gy;
+    tq[i] = F[i].tq;
   }
 }
 

@@ -29,8 +29,10 @@ void NeighborSearch::reserve(NeighborTable& t) const {
   const std::size_t n = n_disks_;
   t.start.reserve(n + 1);
   t.nbr.reserve(12 * n + 64);
+  t.row.reserve(12 * n + 64);
   t.bstart.reserve(n + 1);
   t.bnbr.reserve(6 * n + 64);
+  t.brow.reserve(6 * n + 64);
   t.win.reserve(n);
   t.wout.reserve(n);
   if (keep_history_) {
@@ -169,6 +171,7 @@ void NeighborSearch::build(const Disks& d, const Bumps& b, const Ring& in, const
   }
   t.start.push_back(static_cast<std::int32_t>(t.nbr.size()));
   t.bstart.push_back(static_cast<std::int32_t>(t.bnbr.size()));
+  t.derive_rows();
   disk_disp_ = 0;
   remember_rings(in, out);
   ++builds_;

@@ -15,14 +15,27 @@ namespace shearcell {
 
 struct NeighborTable {
   // Disk-disk half table.
-  std::vector<std::int32_t> start, nbr;
+  // row[k] is the i of entry k, so the force pass can run over all entries in one flat
+  // loop (no per-disk loop exit to mispredict).
+  std::vector<std::int32_t> start, row, nbr;
   std::vector<double> hist;
   // Disk-bump table (CSR by disk).
-  std::vector<std::int32_t> bstart, bnbr;
+  std::vector<std::int32_t> bstart, brow, bnbr;
   std::vector<double> bhist;
   // Disks near the smooth inner / outer cylinder.
   std::vector<std::int32_t> win, wout;
   std::vector<double> win_hist, wout_hist;
+
+  // row and brow follow from start and bstart (called after a build or a restore).
+  void derive_rows() {
+    auto fill = [](const std::vector<std::int32_t>& st, std::vector<std::int32_t>& r) {
+      r.resize(st.empty() ? 0 : static_cast<std::size_t>(st.back()));
+      for (std::size_t i = 0; i + 1 < st.size(); ++i)
+        for (std::int32_t k = st[i]; k < st[i + 1]; ++k) r[k] = static_cast<std::int32_t>(i);
+    };
+    fill(start, row);
+    fill(bstart, brow);
+  }
 };
 
 class NeighborSearch {

@@ -113,6 +113,7 @@ Schedule build_scene(World& w) {
   }
   w.b.init(w.inner, w.outer);
   w.min_radius = *std::min_element(w.d.radius.begin(), w.d.radius.end());
+  w.pairs.resize(w.d.n);
   w.mu_g.resize(w.d.n);
   w.m_over_dt.resize(w.d.n);
   for (std::size_t i = 0; i < w.d.n; ++i) {

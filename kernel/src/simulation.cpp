@@ -270,6 +270,7 @@ void Simulation::read_checkpoint(const std::string& out) {
   NeighborTable& t = w_.table;
   for (auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout}) b.vec(*v);
   for (auto* v : {&t.hist, &t.bhist, &t.win_hist, &t.wout_hist}) b.vec(*v);
+  t.derive_rows();
   w_.search.restore(b.pod<NeighborSearch::Bookkeeping>());
   std::vector<double> is;
   b.vec(is);

@@ -6,6 +6,7 @@
 
 #include "config.hpp"
 #include "neighbor.hpp"
+#include "pair_pass.hpp"
 #include "state.hpp"
 #include "walls.hpp"
 
@@ -41,6 +42,7 @@ struct World {
   Ring inner, outer;
   NeighborTable table;
   NeighborSearch search;
+  PairScratch pairs;  // packed copy of the disks and their force sums, for pair_pass.hpp
   std::vector<double> mu_g, m_over_dt;  // bottom friction per disk: mu_bottom G_i, m_i / dt
   double t = 0, dt = 0;
   long step = 0;

@@ -1,0 +1,218 @@
+// The disk-disk part of the force pass: every entry of the half table, four at a time.
+//
+// Why it looks like this (measured on the 2911-disk reference cell, see README "Speed"):
+// the scalar loop spent ~29 cycles per table entry on its ~80 instructions, so the only
+// large win is to do four contacts per instruction. That needs
+//  - the disks packed as one 64-byte record (position, velocity, spin term, radius), so
+//    the four partners of a block come in with two loads each instead of 12 gathers
+//    (AVX2 gathers cost more than scalar loads on the machines we measured);
+//  - one flat loop over the entries (row[k], nbr[k]) rather than a loop per disk, so
+//    blocks of four are full;
+//  - no branch on contact: ~40% of the entries are in the skin but not touching, they are
+//    evaluated and masked to zero force (r2 > 0 for them, so nothing is 0 * inf);
+//  - forces summed into a packed (fx, fy, torque) record per disk, one vector add per
+//    partner, in entry order, so the sum does not depend on how entries fall into blocks.
+// The last ne % 4 entries, and machines without AVX2, take the scalar form of the same
+// operations (contact_law.hpp is written once for both), which gives the same bits.
+#pragma once
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "contact_law.hpp"
+#include "state.hpp"
+
+namespace shearcell {
+
+struct alignas(64) PackedDisk {
+  double x, y, ux, uy;  // position, velocity seen by the forces
+  double wa, a;         // spin times radius, radius
+  double pad0, pad1;
+};
+
+struct alignas(32) PackedForce {
+  double fx, fy, tq, pad;
+};
+
+struct PairScratch {
+  std::vector<PackedDisk> disk;
+  std::vector<PackedForce> force;
+  void resize(std::size_t n) {
+    disk.assign(n, PackedDisk{});
+    force.assign(n, PackedForce{});
+  }
+  // Copies the disks (with the velocities the forces see) into `disk` and zeroes `force`.
+  void pack(const Disks& d) {
+    const std::size_t n = d.n;
+    PackedDisk* __restrict P = disk.data();
+    const double *x = d.x.data(), *y = d.y.data(), *ux = d.ux.data(), *uy = d.uy.data(), *uw = d.uw.data(),
+                 *a = d.radius.data();
+    std::size_t i = 0;
+#if defined(SHEARCELL_SIMD4)
+    for (; i + 4 <= n; i += 4) {  // four disks: transpose (x, y, ux, uy) and interleave (wa, a)
+      const __m256d X = _mm256_loadu_pd(x + i), Y = _mm256_loadu_pd(y + i), U = _mm256_loadu_pd(ux + i),
+                    V = _mm256_loadu_pd(uy + i), A = _mm256_loadu_pd(a + i);
+      const __m256d WA = _mm256_mul_pd(_mm256_loadu_pd(uw + i), A);
+      const __m256d t0 = _mm256_unpacklo_pd(X, Y), t1 = _mm256_unpackhi_pd(X, Y);
+      const __m256d t2 = _mm256_unpacklo_pd(U, V), t3 = _mm256_unpackhi_pd(U, V);
+      _mm256_store_pd(&P[i].x, _mm256_permute2f128_pd(t0, t2, 0x20));
+      _mm256_store_pd(&P[i + 1].x, _mm256_permute2f128_pd(t1, t3, 0x20));
+      _mm256_store_pd(&P[i + 2].x, _mm256_permute2f128_pd(t0, t2, 0x31));
+      _mm256_store_pd(&P[i + 3].x, _mm256_permute2f128_pd(t1, t3, 0x31));
+      const __m256d q0 = _mm256_unpacklo_pd(WA, A), q1 = _mm256_unpackhi_pd(WA, A);
+      _mm_store_pd(&P[i].wa, _mm256_castpd256_pd128(q0));
+      _mm_store_pd(&P[i + 1].wa, _mm256_castpd256_pd128(q1));
+      _mm_store_pd(&P[i + 2].wa, _mm256_extractf128_pd(q0, 1));
+      _mm_store_pd(&P[i + 3].wa, _mm256_extractf128_pd(q1, 1));
+    }
+#endif
+    for (; i < n; ++i) P[i] = {x[i], y[i], ux[i], uy[i], uw[i] * a[i], a[i], 0.0, 0.0};
+    std::fill(force.begin(), force.end(), PackedForce{0.0, 0.0, 0.0, 0.0});
+  }
+};
+
+// What a recording step wants to know about each touching disk-disk contact.
+struct PairRecord {
+  std::int32_t i, j;
+  double nx, ny, delta, fn, ft;
+};
+
+struct NoRecord {
+  void operator()(const PairRecord&) const {}
+};
+
+namespace pair_detail {
+
+// One entry, scalar. hist is the entry's spring elongation (Spring law only).
+template <NormalLaw NL, TangentialLaw TL, class Rec>
+inline double one_pair(const ContactParams& p, double mu, double dt, const PackedDisk* P, PackedForce* F,
+                       std::int32_t i, std::int32_t j, double* hist, Rec&& rec) {
+  constexpr bool kHist = TL == TangentialLaw::Spring;
+  const PackedDisk& a = P[i];
+  const PackedDisk& b = P[j];
+  const double dx = b.x - a.x, dy = b.y - a.y, sum = a.a + b.a;
+  const double r2 = dx * dx + dy * dy;
+  const bool touch = r2 < sum * sum;
+  const double dist = std::sqrt(r2), inv = 1.0 / dist;
+  const double nx = dx * inv, ny = dy * inv, delta = sum - dist;
+  double h = kHist ? *hist : 0.0;
+  ContactForce cf = contact_force<NL, TL>(p, mu, nx, ny, delta, a.ux - b.ux, a.uy - b.uy, a.wa + b.wa, h, dt);
+  const double fn = masked(touch, cf.fn), ft = masked(touch, cf.ft);
+  if constexpr (kHist) *hist = masked(touch, h);
+  const double Fx = -fn * nx - ft * ny, Fy = -fn * ny + ft * nx;
+  F[i].fx = F[i].fx + Fx;
+  F[i].fy = F[i].fy + Fy;
+  F[i].tq = F[i].tq + a.a * ft;
+  F[j].fx = F[j].fx + -Fx;
+  F[j].fy = F[j].fy + -Fy;
+  F[j].tq = F[j].tq + b.a * ft;
+  if (touch) rec(PairRecord{i, j, nx, ny, delta, fn, ft});
+  return delta;
+}
+
+#if defined(SHEARCELL_SIMD4)
+// Rows a0..a3 of four doubles -> columns.
+inline void transpose4(__m256d a0, __m256d a1, __m256d a2, __m256d a3, __m256d& c0, __m256d& c1,
+                       __m256d& c2, __m256d& c3) {
+  const __m256d t0 = _mm256_unpacklo_pd(a0, a1), t1 = _mm256_unpackhi_pd(a0, a1);
+  const __m256d t2 = _mm256_unpacklo_pd(a2, a3), t3 = _mm256_unpackhi_pd(a2, a3);
+  c0 = _mm256_permute2f128_pd(t0, t2, 0x20);
+  c1 = _mm256_permute2f128_pd(t1, t3, 0x20);
+  c2 = _mm256_permute2f128_pd(t0, t2, 0x31);
+  c3 = _mm256_permute2f128_pd(t1, t3, 0x31);
+}
+
+struct Lanes {
+  V4 x, y, ux, uy, wa, a;
+};
+
+inline Lanes load4(const PackedDisk* P, const std::int32_t* idx) {
+  const double* p0 = &P[idx[0]].x;
+  const double* p1 = &P[idx[1]].x;
+  const double* p2 = &P[idx[2]].x;
+  const double* p3 = &P[idx[3]].x;
+  Lanes l;
+  __m256d c0, c1, c2, c3;
+  transpose4(_mm256_load_pd(p0), _mm256_load_pd(p1), _mm256_load_pd(p2), _mm256_load_pd(p3), c0, c1, c2, c3);
+  l.x = c0, l.y = c1, l.ux = c2, l.uy = c3;
+  // (wa, a) of lanes 0 and 2, and of lanes 1 and 3, then interleave.
+  const __m256d q02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(p0 + 4)), _mm_load_pd(p2 + 4), 1);
+  const __m256d q13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(p1 + 4)), _mm_load_pd(p3 + 4), 1);
+  l.wa = _mm256_unpacklo_pd(q02, q13);
+  l.a = _mm256_unpackhi_pd(q02, q13);
+  return l;
+}
+
+inline void add_force(PackedForce* F, std::int32_t i, __m256d v) {
+  double* f = &F[i].fx;
+  _mm256_store_pd(f, _mm256_add_pd(_mm256_load_pd(f), v));
+}
+#endif
+
+}  // namespace pair_detail
+
+// Adds the disk-disk forces of all table entries to F (which the caller has zeroed) and
+// returns the largest overlap (negative if nothing touches). rec(PairRecord) is called for
+// every touching contact, in entry order; pass a no-op for steps that record nothing.
+template <NormalLaw NL, TangentialLaw TL, class Rec>
+double pair_pass(const ContactParams& p, double mu, double dt, const PackedDisk* P, PackedForce* F,
+                 const std::int32_t* row, const std::int32_t* nbr, double* hist, std::size_t ne, Rec&& rec) {
+  constexpr bool kHist = TL == TangentialLaw::Spring;
+  double maxd = -1e300;
+  std::size_t k = 0;
+#if defined(SHEARCELL_SIMD4)
+  using namespace pair_detail;
+  V4 vmaxd(-1e300);
+  alignas(32) double o_nx[4], o_ny[4], o_d[4], o_fn[4], o_ft[4];
+  for (; k + 4 <= ne; k += 4) {
+    const Lanes A = load4(P, row + k), B = load4(P, nbr + k);
+    const V4 dx = B.x - A.x, dy = B.y - A.y, sum = A.a + B.a;
+    const V4 r2 = dx * dx + dy * dy;
+    const M4 touch = r2 < sum * sum;
+    const V4 dist = vsqrt(r2), inv = V4(1.0) / dist;
+    const V4 nx = dx * inv, ny = dy * inv, delta = sum - dist;
+    V4 h = kHist ? V4(_mm256_loadu_pd(hist + k)) : V4(0.0);
+    const ContactForceT<V4> cf =
+        contact_force<NL, TL>(p, mu, nx, ny, delta, A.ux - B.ux, A.uy - B.uy, A.wa + B.wa, h, dt);
+    const V4 fn = masked(touch, cf.fn), ft = masked(touch, cf.ft);
+    if constexpr (kHist) _mm256_storeu_pd(hist + k, masked(touch, h).v);
+    const V4 Fx = -fn * nx - ft * ny, Fy = -fn * ny + ft * nx;
+    vmaxd = vmax(vmaxd, delta);
+    // Per-entry (fx, fy, tq, 0) for i and (-fx, -fy, tq, 0) for j, then one add each.
+    __m256d ei0, ei1, ei2, ei3, ej0, ej1, ej2, ej3;
+    const __m256d zero = _mm256_setzero_pd();
+    transpose4(Fx.v, Fy.v, (A.a * ft).v, zero, ei0, ei1, ei2, ei3);
+    transpose4((-Fx).v, (-Fy).v, (B.a * ft).v, zero, ej0, ej1, ej2, ej3);
+    const std::int32_t* ri = row + k;
+    const std::int32_t* rj = nbr + k;
+    add_force(F, ri[0], ei0);
+    add_force(F, rj[0], ej0);
+    add_force(F, ri[1], ei1);
+    add_force(F, rj[1], ej1);
+    add_force(F, ri[2], ei2);
+    add_force(F, rj[2], ej2);
+    add_force(F, ri[3], ei3);
+    add_force(F, rj[3], ej3);
+    if constexpr (!std::is_same_v<std::decay_t<Rec>, NoRecord>) {
+      const int on = _mm256_movemask_pd(touch.m);
+      _mm256_store_pd(o_nx, nx.v);
+      _mm256_store_pd(o_ny, ny.v);
+      _mm256_store_pd(o_d, delta.v);
+      _mm256_store_pd(o_fn, fn.v);
+      _mm256_store_pd(o_ft, ft.v);
+      for (int l = 0; l < 4; ++l)
+        if (on & (1 << l)) rec(PairRecord{ri[l], rj[l], o_nx[l], o_ny[l], o_d[l], o_fn[l], o_ft[l]});
+    }
+  }
+  alignas(32) double m4[4];
+  _mm256_store_pd(m4, vmaxd.v);
+  for (double v : m4) maxd = vmax(maxd, v);
+#endif
+  for (; k < ne; ++k) {
+    const double d = pair_detail::one_pair<NL, TL>(p, mu, dt, P, F, row[k], nbr[k], kHist ? hist + k : nullptr, rec);
+    maxd = vmax(maxd, d);
+  }
+  return maxd;
+}
+
+}  // namespace shearcell
