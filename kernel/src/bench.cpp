@@ -22,7 +22,7 @@ BenchResult run_bench(const nlohmann::json& j, double warm, long steps, bool ver
   const long prep = std::lround((sim.schedule().shear_start + warm) / w.dt);
   if (verbose) std::fprintf(stderr, "bench: %zu disks, preparing %ld steps (compression, relaxation, %.1f s shear)\n", w.d.n, prep, warm);
   sim.advance(prep);
-  const long builds0 = w.search.builds();
+  const long builds0 = w.search.builds(), compactions0 = w.search.compactions();
   // Thread CPU time, not wall time: on a shared machine another process's time slices
   // must not count as ours. Both are printed.
   timespec c0{}, c1{};
@@ -41,9 +41,12 @@ BenchResult run_bench(const nlohmann::json& j, double warm, long steps, bool ver
       if (std::hypot(w.d.x[q] - w.d.x[i], w.d.y[q] - w.d.y[i]) < sum) ++contacts;
     }
   if (verbose)
-    std::fprintf(stderr, "bench: table %.2f disk and %.2f bump entries per disk, %zu/%zu wall candidates\n",
-                 double(w.table.nbr.size()) / w.d.n, double(w.table.bnbr.size()) / w.d.n, w.table.win.size(),
-                 w.table.wout.size());
+    std::fprintf(stderr,
+                 "bench: table %.2f disk and %.2f bump entries per disk (%.2f in the near list), %zu/%zu wall "
+                 "candidates, %ld near-list refreshes\n",
+                 double(w.table.nbr.size()) / w.d.n, double(w.table.bnbr.size()) / w.d.n,
+                 double(w.table.near_nbr.size()) / w.d.n, w.table.win.size(), w.table.wout.size(),
+                 w.search.compactions() - compactions0);
   return {s * 1e9 / (double(steps) * w.d.n), 2.0 * contacts / w.d.n, w.search.builds() - builds0, steps, w.d.n};
 }
 

@@ -231,6 +231,11 @@ Config parse_config(const nlohmann::json& j) {
     c.integrator = in == "verlet" ? Integrator::Verlet : in == "gear" ? Integrator::Gear : Integrator::Euler;
     c.skin = r.number("skin", 0.1 * c.species.front().diameter);
     positive(r, "skin", c.skin);
+    c.near_skin = r.number("near_skin", c.skin / 20);
+    positive(r, "near_skin", c.near_skin);
+    if (c.near_skin > c.skin)
+      r.fail("near_skin", "must be at most numerics.skin (" + fmt(c.skin) + " m), got " + fmt(c.near_skin) +
+                              ": the near list is selected from the table");
     c.max_overlap_fraction = r.number("max_overlap_fraction", 0.5);
     if (!(c.max_overlap_fraction > 0 && c.max_overlap_fraction <= 1))
       r.fail("max_overlap_fraction", "must be in (0, 1], got " + fmt(c.max_overlap_fraction));
@@ -393,7 +398,7 @@ static nlohmann::json to_json(const Config& c) {
       {"protocol", {{"compression_rate", c.compression_rate}, {"relax_time", c.relax_time},
                     {"shear_time", c.shear_time}}},
       {"numerics", {{"dt", c.dt}, {"integrator", in[static_cast<int>(c.integrator)]},
-                    {"skin", c.skin}, {"max_overlap_fraction", c.max_overlap_fraction}}},
+                    {"skin", c.skin}, {"near_skin", c.near_skin}, {"max_overlap_fraction", c.max_overlap_fraction}}},
       {"output", {{"snapshots", {{"start", c.snap_start}, {"interval", c.snap_interval}, {"count", c.snap_count}}},
                   {"contacts", c.write_contacts}, {"observables_interval", c.observables_interval},
                   {"checkpoint_interval", c.checkpoint_interval}, {"progress_interval", c.progress_interval},

@@ -84,10 +84,13 @@ void compute_forces(World& w, Recorder* rec) {
   w.pairs.pack(d);
   const PackedDisk* __restrict P = w.pairs.disk.data();
   PackedForce* __restrict F = w.pairs.force.data();
+  const bool near = w.search.uses_near();
+  const std::int32_t* row = near ? t.near_row.data() : t.row.data();
+  const std::int32_t* nbr = near ? t.near_nbr.data() : t.nbr.data();
+  const std::size_t ne = near ? t.near_nbr.size() : t.nbr.size();
   double maxd;
   if constexpr (REC) {
-    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, t.row.data(), t.nbr.data(), kHist ? t.hist.data() : nullptr,
-                             t.nbr.size(), [&](const PairRecord& c) {
+    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.hist.data() : nullptr, ne, [&](const PairRecord& c) {
                                rec->elastic_energy += 0.5 * p.k_n * c.delta * c.delta;
                                rec->max_overlap = std::max(rec->max_overlap, c.delta);
                                ++rec->n_contacts;
@@ -95,8 +98,7 @@ void compute_forces(World& w, Recorder* rec) {
                                  rec->rows.push_back({c.i, c.j, kDisk, float(c.nx), float(c.ny), float(c.fn), float(c.ft)});
                              });
   } else {
-    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, t.row.data(), t.nbr.data(), kHist ? t.hist.data() : nullptr,
-                             t.nbr.size(), NoRecord{});
+    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.hist.data() : nullptr, ne, NoRecord{});
   }
   maxd = std::max(maxd, 0.0);
   // Disk-bump entries are few (~0.1 per disk) and mostly touching: a plain branchy loop.

@@ -6,10 +6,14 @@
 namespace shearcell {
 
 void NeighborSearch::setup(std::size_t n_disks, std::size_t n_bumps, double extent, double rmax,
-                           double skin, bool keep_history, bool walls) {
+                           double skin, double near_skin, bool keep_history, bool walls) {
   n_disks_ = n_disks;
   n_bumps_ = n_bumps;
   skin_ = skin;
+  near_skin_ = near_skin;
+  // A near list only pays when it is thinner than the table, and spring history is
+  // stored per table entry.
+  uses_near_ = !keep_history && near_skin < skin;
   keep_history_ = keep_history;
   walls_ = walls;
   cell_ = 2 * rmax + skin;
@@ -30,6 +34,10 @@ void NeighborSearch::reserve(NeighborTable& t) const {
   t.start.reserve(n + 1);
   t.nbr.reserve(12 * n + 64);
   t.row.reserve(12 * n + 64);
+  if (uses_near_) {
+    t.near_row.reserve(12 * n + 64);
+    t.near_nbr.reserve(12 * n + 64);
+  }
   t.bstart.reserve(n + 1);
   t.bnbr.reserve(6 * n + 64);
   t.brow.reserve(6 * n + 64);
@@ -80,11 +88,13 @@ bool NeighborSearch::needs_rebuild(const Ring& in, const Ring& out) const {
 }
 
 NeighborSearch::Bookkeeping NeighborSearch::bookkeeping() const {
-  return {disk_disp_, in_angle_, in_radius_, out_angle_, out_radius_, builds_};
+  return {disk_disp_, near_disp_, in_angle_, in_radius_, out_angle_, out_radius_, builds_, compactions_};
 }
 
 void NeighborSearch::restore(const Bookkeeping& b) {
   disk_disp_ = b.disk_disp;
+  near_disp_ = b.near_disp;
+  compactions_ = b.compactions;
   in_angle_ = b.in_angle;
   in_radius_ = b.in_radius;
   out_angle_ = b.out_angle;
@@ -175,6 +185,32 @@ void NeighborSearch::build(const Disks& d, const Bumps& b, const Ring& in, const
   disk_disp_ = 0;
   remember_rings(in, out);
   ++builds_;
+  compact(d, t);
+}
+
+void NeighborSearch::compact(const Disks& d, NeighborTable& t) {
+  near_disp_ = 0;
+  if (!uses_near_) return;
+  const std::size_t ne = t.nbr.size();
+  t.near_row.resize(ne);  // within the reserved capacity; trimmed below
+  t.near_nbr.resize(ne);
+  const double* x = d.x.data();
+  const double* y = d.y.data();
+  const double* a = d.radius.data();
+  std::int32_t* out_i = t.near_row.data();
+  std::int32_t* out_j = t.near_nbr.data();
+  const double s = near_skin_;
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < ne; ++k) {  // write every entry, keep the near ones: no branch
+    const std::int32_t i = t.row[k], j = t.nbr[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i], cut = a[i] + a[j] + s;
+    out_i[m] = i;
+    out_j[m] = j;
+    m += dx * dx + dy * dy < cut * cut;
+  }
+  t.near_row.resize(m);
+  t.near_nbr.resize(m);
+  ++compactions_;
 }
 
 }  // namespace shearcell

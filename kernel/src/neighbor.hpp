@@ -26,6 +26,11 @@ struct NeighborTable {
   std::vector<std::int32_t> win, wout;
   std::vector<double> win_hist, wout_hist;
 
+  // The entries of the half table within the near skin: the ones the force pass evaluates
+  // (a subset refreshed far more often than the table is rebuilt). Not used, and left
+  // empty, with spring history, whose storage is aligned with the full table.
+  std::vector<std::int32_t> near_row, near_nbr;
+
   // row and brow follow from start and bstart (called after a build or a restore).
   void derive_rows() {
     auto fill = [](const std::vector<std::int32_t>& st, std::vector<std::int32_t>& r) {
@@ -43,22 +48,32 @@ class NeighborSearch {
   NeighborSearch() = default;
   // extent: half side of the square holding every particle; rmax: largest radius.
   void setup(std::size_t n_disks, std::size_t n_bumps, double extent, double rmax, double skin,
-             bool keep_history, bool walls);
+             double near_skin, bool keep_history, bool walls);
 
   // Rebuilds `table` for the current positions, carrying spring history over.
   void build(const Disks& d, const Bumps& b, const Ring& in, const Ring& out, NeighborTable& table);
 
+  // Refreshes table.near_* from the full table for the current positions.
+  void compact(const Disks& d, NeighborTable& table);
+
   // Displacement bookkeeping, fed by the integrator (largest speed of the step) and the rings.
-  void add_disk_motion(double distance) { disk_disp_ += distance; }
+  void add_disk_motion(double distance) {
+    disk_disp_ += distance;
+    near_disp_ += distance;
+  }
   bool needs_rebuild(const Ring& in, const Ring& out) const;
+  bool needs_compaction() const { return uses_near_ && 2 * near_disp_ > near_skin_; }
+  // Whether the force pass should run over table.near_* (else over the full table).
+  bool uses_near() const { return uses_near_; }
 
   double skin() const { return skin_; }
   long builds() const { return builds_; }
   // State that a checkpoint must carry for an exact resume.
   struct Bookkeeping {
-    double disk_disp, in_angle, in_radius, out_angle, out_radius;
-    long builds;
+    double disk_disp, near_disp, in_angle, in_radius, out_angle, out_radius;
+    long builds, compactions;
   };
+  long compactions() const { return compactions_; }
   Bookkeeping bookkeeping() const;
   void restore(const Bookkeeping& b);
   // Capacity so that rebuilds inside the time loop do not allocate.
@@ -71,14 +86,15 @@ class NeighborSearch {
   void remember_rings(const Ring& in, const Ring& out);
 
   std::size_t n_disks_ = 0, n_bumps_ = 0;
-  double origin_ = 0, cell_ = 1, skin_ = 0;
+  double origin_ = 0, cell_ = 1, skin_ = 0, near_skin_ = 0;
+  bool uses_near_ = false;
   int nc_ = 1;
   bool keep_history_ = false, walls_ = false;
   std::vector<std::int32_t> cstart_, citems_, bcstart_, bcitems_, tmp_cell_;
   NeighborTable old_;
-  double disk_disp_ = 0;
+  double disk_disp_ = 0, near_disp_ = 0;
   double in_angle_ = 0, in_radius_ = 0, out_angle_ = 0, out_radius_ = 0;
-  long builds_ = 0;
+  long builds_ = 0, compactions_ = 0;
 };
 
 }  // namespace shearcell

@@ -26,7 +26,7 @@ std::string hms(double s) {
   return buf;
 }
 
-constexpr const char* kMagic = "shearcell-checkpoint-1";
+constexpr const char* kMagic = "shearcell-checkpoint-2";
 
 }  // namespace
 
@@ -41,7 +41,7 @@ Simulation::Simulation(Config c) {
     for (std::size_t i = 0; i < w_.d.n; ++i)
       extent = std::max(extent, std::max(std::abs(w_.d.x[i]), std::abs(w_.d.y[i])) + 1.0);
   }
-  w_.search.setup(w_.d.n, w_.b.n, extent, rmax, w_.cfg.skin,
+  w_.search.setup(w_.d.n, w_.b.n, extent, rmax, w_.cfg.skin, w_.cfg.near_skin,
                   w_.cfg.tangential_law == TangentialLaw::Spring, w_.cfg.walls_enabled);
   w_.search.reserve(w_.table);
   stepper_ = make_stepper(w_.cfg);
@@ -235,7 +235,7 @@ void Simulation::write_checkpoint(const std::string& out) {
     }
     for (const auto* v : {&w_.b.x, &w_.b.y, &w_.b.vx, &w_.b.vy, &w_.b.w}) b.vec(*v);
     const NeighborTable& t = w_.table;
-    for (const auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout}) b.vec(*v);
+    for (const auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout, &t.near_row, &t.near_nbr}) b.vec(*v);
     for (const auto* v : {&t.hist, &t.bhist, &t.win_hist, &t.wout_hist}) b.vec(*v);
     b.pod(w_.search.bookkeeping());
     b.vec(stepper_->integrator_state());
@@ -268,7 +268,7 @@ void Simulation::read_checkpoint(const std::string& out) {
   }
   for (auto* v : {&w_.b.x, &w_.b.y, &w_.b.vx, &w_.b.vy, &w_.b.w}) b.vec(*v);
   NeighborTable& t = w_.table;
-  for (auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout}) b.vec(*v);
+  for (auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout, &t.near_row, &t.near_nbr}) b.vec(*v);
   for (auto* v : {&t.hist, &t.bhist, &t.win_hist, &t.wout_hist}) b.vec(*v);
   t.derive_rows();
   w_.search.restore(b.pod<NeighborSearch::Bookkeeping>());

@@ -85,6 +85,7 @@ class StepperImpl final : public Stepper {
     set_rings(w, s, w.t);
     integ_.pre(w);
     if (w.search.needs_rebuild(w.inner, w.outer)) w.search.build(w.d, w.b, w.inner, w.outer, w.table);
+    else if (w.search.needs_compaction()) w.search.compact(w.d, w.table);
     compute_forces<NL, TL, BF, REC>(w, rec);
     if (w.max_delta > w.cfg.max_overlap_fraction * w.min_radius) unstable(w);
     integ_.post(w);
