@@ -81,7 +81,8 @@ void compute_forces(World& w, Recorder* rec) {
   const double* __restrict vy = d.uy.data();
   const double* __restrict om = d.uw.data();
   const double* __restrict rad = d.radius.data();
-  w.pairs.pack(d);
+  if (!w.pairs.disk_valid) w.pairs.pack(d);
+  w.pairs.disk_valid = false;  // the disks move before the next pass
   const PackedDisk* __restrict P = w.pairs.disk.data();
   PackedForce* __restrict F = w.pairs.force.data();
   const bool near = w.search.uses_near();
@@ -150,6 +151,8 @@ void compute_forces(World& w, Recorder* rec) {
     __m256d gx, gy, gt, pad;
     pair_detail::transpose4(_mm256_load_pd(&F[i].fx), _mm256_load_pd(&F[i + 1].fx), _mm256_load_pd(&F[i + 2].fx),
                             _mm256_load_pd(&F[i + 3].fx), gx, gy, gt, pad);
+    const __m256d zero = _mm256_setzero_pd();
+    for (int l = 0; l < 4; ++l) _mm256_store_pd(&F[i + l].fx, zero);
     V4 Gx = gx, Gy = gy;
     if constexpr (BF) {
       const V4 ux = _mm256_loadu_pd(vx + i), uy = _mm256_loadu_pd(vy + i);
@@ -172,6 +175,7 @@ void compute_forces(World& w, Recorder* rec) {
     fx[i] = gx;
     fy[i] = gy;
     tq[i] = F[i].tq;
+    F[i] = {0.0, 0.0, 0.0, 0.0};
   }
 }
 

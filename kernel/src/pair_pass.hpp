@@ -34,14 +34,37 @@ struct alignas(32) PackedForce {
   double fx, fy, tq, pad;
 };
 
+#if defined(SHEARCELL_SIMD4)
+// Writes four consecutive records from the lanes of six vectors (disk i + l in lane l).
+inline void store_packed4(PackedDisk* P, __m256d X, __m256d Y, __m256d U, __m256d V, __m256d WA, __m256d A) {
+  const __m256d t0 = _mm256_unpacklo_pd(X, Y), t1 = _mm256_unpackhi_pd(X, Y);
+  const __m256d t2 = _mm256_unpacklo_pd(U, V), t3 = _mm256_unpackhi_pd(U, V);
+  _mm256_store_pd(&P[0].x, _mm256_permute2f128_pd(t0, t2, 0x20));
+  _mm256_store_pd(&P[1].x, _mm256_permute2f128_pd(t1, t3, 0x20));
+  _mm256_store_pd(&P[2].x, _mm256_permute2f128_pd(t0, t2, 0x31));
+  _mm256_store_pd(&P[3].x, _mm256_permute2f128_pd(t1, t3, 0x31));
+  const __m256d q0 = _mm256_unpacklo_pd(WA, A), q1 = _mm256_unpackhi_pd(WA, A);
+  _mm_store_pd(&P[0].wa, _mm256_castpd256_pd128(q0));
+  _mm_store_pd(&P[1].wa, _mm256_castpd256_pd128(q1));
+  _mm_store_pd(&P[2].wa, _mm256_extractf128_pd(q0, 1));
+  _mm_store_pd(&P[3].wa, _mm256_extractf128_pd(q1, 1));
+}
+#endif
+
+// The packed copy of the disks and the force sums. Invariants between force passes:
+// `force` is all zero (the pass that reads it zeroes it), and `disk_valid` says whether
+// `disk` matches the disks' current state (set by an integrator that packs as it moves the
+// disks, cleared by the force pass, so any other writer of the state forces a pack).
 struct PairScratch {
   std::vector<PackedDisk> disk;
   std::vector<PackedForce> force;
+  bool disk_valid = false;
   void resize(std::size_t n) {
     disk.assign(n, PackedDisk{});
     force.assign(n, PackedForce{});
+    disk_valid = false;
   }
-  // Copies the disks (with the velocities the forces see) into `disk` and zeroes `force`.
+  // Copies the disks (with the velocities the forces see) into `disk`.
   void pack(const Disks& d) {
     const std::size_t n = d.n;
     PackedDisk* __restrict P = disk.data();
@@ -49,25 +72,14 @@ struct PairScratch {
                  *a = d.radius.data();
     std::size_t i = 0;
 #if defined(SHEARCELL_SIMD4)
-    for (; i + 4 <= n; i += 4) {  // four disks: transpose (x, y, ux, uy) and interleave (wa, a)
-      const __m256d X = _mm256_loadu_pd(x + i), Y = _mm256_loadu_pd(y + i), U = _mm256_loadu_pd(ux + i),
-                    V = _mm256_loadu_pd(uy + i), A = _mm256_loadu_pd(a + i);
-      const __m256d WA = _mm256_mul_pd(_mm256_loadu_pd(uw + i), A);
-      const __m256d t0 = _mm256_unpacklo_pd(X, Y), t1 = _mm256_unpackhi_pd(X, Y);
-      const __m256d t2 = _mm256_unpacklo_pd(U, V), t3 = _mm256_unpackhi_pd(U, V);
-      _mm256_store_pd(&P[i].x, _mm256_permute2f128_pd(t0, t2, 0x20));
-      _mm256_store_pd(&P[i + 1].x, _mm256_permute2f128_pd(t1, t3, 0x20));
-      _mm256_store_pd(&P[i + 2].x, _mm256_permute2f128_pd(t0, t2, 0x31));
-      _mm256_store_pd(&P[i + 3].x, _mm256_permute2f128_pd(t1, t3, 0x31));
-      const __m256d q0 = _mm256_unpacklo_pd(WA, A), q1 = _mm256_unpackhi_pd(WA, A);
-      _mm_store_pd(&P[i].wa, _mm256_castpd256_pd128(q0));
-      _mm_store_pd(&P[i + 1].wa, _mm256_castpd256_pd128(q1));
-      _mm_store_pd(&P[i + 2].wa, _mm256_extractf128_pd(q0, 1));
-      _mm_store_pd(&P[i + 3].wa, _mm256_extractf128_pd(q1, 1));
+    for (; i + 4 <= n; i += 4) {
+      const __m256d A = _mm256_loadu_pd(a + i);
+      store_packed4(P + i, _mm256_loadu_pd(x + i), _mm256_loadu_pd(y + i), _mm256_loadu_pd(ux + i),
+                    _mm256_loadu_pd(uy + i), _mm256_mul_pd(_mm256_loadu_pd(uw + i), A), A);
     }
 #endif
     for (; i < n; ++i) P[i] = {x[i], y[i], ux[i], uy[i], uw[i] * a[i], a[i], 0.0, 0.0};
-    std::fill(force.begin(), force.end(), PackedForce{0.0, 0.0, 0.0, 0.0});
+    disk_valid = true;
   }
 };
 
