@@ -12,8 +12,11 @@
 //    evaluated and masked to zero force (r2 > 0 for them, so nothing is 0 * inf);
 //  - forces summed into a packed (fx, fy, torque) record per disk, one vector add per
 //    partner, in entry order, so the sum does not depend on how entries fall into blocks.
-// The last ne % 4 entries, and machines without AVX2, take the scalar form of the same
-// operations (contact_law.hpp is written once for both), which gives the same bits.
+// The last ne % 4 entries, and machines without AVX2, take the scalar form. Both widths
+// evaluate one function (evaluate(), and contact_law.hpp under it) and add to the sums in
+// entry order, so they give the same bits (test_pair_pass.cpp). An eight-wide AVX-512
+// form of the same pass measured 5% slower on the reference cell (AMD EPYC, Zen 5), so
+// there is none.
 #pragma once
 #include <cstdint>
 #include <type_traits>
@@ -95,6 +98,34 @@ struct NoRecord {
 
 namespace pair_detail {
 
+// The two partners of one entry (T = double) or of several (T = V4, V8), lane by lane.
+template <class T>
+struct Lanes {
+  T x, y, ux, uy, wa, a;
+};
+
+template <class T, class M>
+struct Evaluated {
+  M touch;
+  T nx, ny, delta, fn, ft, Fx, Fy;  // Fx, Fy: force on i
+};
+
+// The contact of i (A) and j (B): geometry, law, and the mask for non-touching entries.
+// h is the spring elongation, read and written by the Spring law only.
+template <NormalLaw NL, TangentialLaw TL, class T>
+inline auto evaluate(const ContactParams& p, double mu, double dt, const Lanes<T>& A, const Lanes<T>& B, T& h) {
+  const T dx = B.x - A.x, dy = B.y - A.y, sum = A.a + B.a;
+  const T r2 = dx * dx + dy * dy;
+  const auto touch = r2 < sum * sum;
+  const T dist = vsqrt(r2), inv = T(1.0) / dist;
+  const T nx = dx * inv, ny = dy * inv, delta = sum - dist;
+  const ContactForceT<T> cf = contact_force<NL, TL>(p, mu, nx, ny, delta, A.ux - B.ux, A.uy - B.uy, A.wa + B.wa, h, dt);
+  const T fn = masked(touch, cf.fn), ft = masked(touch, cf.ft);
+  if constexpr (TL == TangentialLaw::Spring) h = masked(touch, h);
+  const T Fx = -fn * nx - ft * ny, Fy = -fn * ny + ft * nx;
+  return Evaluated<T, decltype(touch)>{touch, nx, ny, delta, fn, ft, Fx, Fy};
+}
+
 // One entry, scalar. hist is the entry's spring elongation (Spring law only).
 template <NormalLaw NL, TangentialLaw TL, class Rec>
 inline double one_pair(const ContactParams& p, double mu, double dt, const PackedDisk* P, PackedForce* F,
@@ -102,24 +133,18 @@ inline double one_pair(const ContactParams& p, double mu, double dt, const Packe
   constexpr bool kHist = TL == TangentialLaw::Spring;
   const PackedDisk& a = P[i];
   const PackedDisk& b = P[j];
-  const double dx = b.x - a.x, dy = b.y - a.y, sum = a.a + b.a;
-  const double r2 = dx * dx + dy * dy;
-  const bool touch = r2 < sum * sum;
-  const double dist = std::sqrt(r2), inv = 1.0 / dist;
-  const double nx = dx * inv, ny = dy * inv, delta = sum - dist;
   double h = kHist ? *hist : 0.0;
-  ContactForce cf = contact_force<NL, TL>(p, mu, nx, ny, delta, a.ux - b.ux, a.uy - b.uy, a.wa + b.wa, h, dt);
-  const double fn = masked(touch, cf.fn), ft = masked(touch, cf.ft);
-  if constexpr (kHist) *hist = masked(touch, h);
-  const double Fx = -fn * nx - ft * ny, Fy = -fn * ny + ft * nx;
-  F[i].fx = F[i].fx + Fx;
-  F[i].fy = F[i].fy + Fy;
-  F[i].tq = F[i].tq + a.a * ft;
-  F[j].fx = F[j].fx + -Fx;
-  F[j].fy = F[j].fy + -Fy;
-  F[j].tq = F[j].tq + b.a * ft;
-  if (touch) rec(PairRecord{i, j, nx, ny, delta, fn, ft});
-  return delta;
+  const auto e = evaluate<NL, TL>(p, mu, dt, Lanes<double>{a.x, a.y, a.ux, a.uy, a.wa, a.a},
+                                  Lanes<double>{b.x, b.y, b.ux, b.uy, b.wa, b.a}, h);
+  if constexpr (kHist) *hist = h;
+  F[i].fx = F[i].fx + e.Fx;
+  F[i].fy = F[i].fy + e.Fy;
+  F[i].tq = F[i].tq + a.a * e.ft;
+  F[j].fx = F[j].fx + -e.Fx;
+  F[j].fy = F[j].fy + -e.Fy;
+  F[j].tq = F[j].tq + b.a * e.ft;
+  if (e.touch) rec(PairRecord{i, j, e.nx, e.ny, e.delta, e.fn, e.ft});
+  return e.delta;
 }
 
 #if defined(SHEARCELL_SIMD4)
@@ -134,16 +159,12 @@ inline void transpose4(__m256d a0, __m256d a1, __m256d a2, __m256d a3, __m256d& 
   c3 = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
-struct Lanes {
-  V4 x, y, ux, uy, wa, a;
-};
-
-inline Lanes load4(const PackedDisk* P, const std::int32_t* idx) {
+inline Lanes<V4> load4(const PackedDisk* P, const std::int32_t* idx) {
   const double* p0 = &P[idx[0]].x;
   const double* p1 = &P[idx[1]].x;
   const double* p2 = &P[idx[2]].x;
   const double* p3 = &P[idx[3]].x;
-  Lanes l;
+  Lanes<V4> l;
   __m256d c0, c1, c2, c3;
   transpose4(_mm256_load_pd(p0), _mm256_load_pd(p1), _mm256_load_pd(p2), _mm256_load_pd(p3), c0, c1, c2, c3);
   l.x = c0, l.y = c1, l.ux = c2, l.uy = c3;
@@ -159,13 +180,30 @@ inline void add_force(PackedForce* F, std::int32_t i, __m256d v) {
   double* f = &F[i].fx;
   _mm256_store_pd(f, _mm256_add_pd(_mm256_load_pd(f), v));
 }
+
+// Adds (Fx, Fy, Ti) to the i of four entries and (-Fx, -Fy, Tj) to their j, in entry
+// order (i then j), as one_pair does.
+inline void scatter4(PackedForce* F, const std::int32_t* ri, const std::int32_t* rj, V4 Fx, V4 Fy, V4 Ti, V4 Tj) {
+  __m256d ei0, ei1, ei2, ei3, ej0, ej1, ej2, ej3;
+  const __m256d zero = _mm256_setzero_pd();
+  transpose4(Fx.v, Fy.v, Ti.v, zero, ei0, ei1, ei2, ei3);
+  transpose4((-Fx).v, (-Fy).v, Tj.v, zero, ej0, ej1, ej2, ej3);
+  add_force(F, ri[0], ei0);
+  add_force(F, rj[0], ej0);
+  add_force(F, ri[1], ei1);
+  add_force(F, rj[1], ej1);
+  add_force(F, ri[2], ei2);
+  add_force(F, rj[2], ej2);
+  add_force(F, ri[3], ei3);
+  add_force(F, rj[3], ej3);
+}
 #endif
 
 }  // namespace pair_detail
 
-// Adds the disk-disk forces of all table entries to F (which the caller has zeroed) and
-// returns the largest overlap (negative if nothing touches). rec(PairRecord) is called for
-// every touching contact, in entry order; pass a no-op for steps that record nothing.
+// Adds the disk-disk forces of the entries (row[k], nbr[k]) to F and returns the largest
+// overlap (negative if nothing touches). rec(PairRecord) is called for every touching
+// contact, in entry order; NoRecord for steps that record nothing.
 template <NormalLaw NL, TangentialLaw TL, class Rec>
 double pair_pass(const ContactParams& p, double mu, double dt, const PackedDisk* P, PackedForce* F,
                  const std::int32_t* row, const std::int32_t* nbr, double* hist, std::size_t ne, Rec&& rec) {
@@ -177,43 +215,21 @@ double pair_pass(const ContactParams& p, double mu, double dt, const PackedDisk*
   V4 vmaxd(-1e300);
   alignas(32) double o_nx[4], o_ny[4], o_d[4], o_fn[4], o_ft[4];
   for (; k + 4 <= ne; k += 4) {
-    const Lanes A = load4(P, row + k), B = load4(P, nbr + k);
-    const V4 dx = B.x - A.x, dy = B.y - A.y, sum = A.a + B.a;
-    const V4 r2 = dx * dx + dy * dy;
-    const M4 touch = r2 < sum * sum;
-    const V4 dist = vsqrt(r2), inv = V4(1.0) / dist;
-    const V4 nx = dx * inv, ny = dy * inv, delta = sum - dist;
+    const Lanes<V4> A = load4(P, row + k), B = load4(P, nbr + k);
     V4 h = kHist ? V4(_mm256_loadu_pd(hist + k)) : V4(0.0);
-    const ContactForceT<V4> cf =
-        contact_force<NL, TL>(p, mu, nx, ny, delta, A.ux - B.ux, A.uy - B.uy, A.wa + B.wa, h, dt);
-    const V4 fn = masked(touch, cf.fn), ft = masked(touch, cf.ft);
-    if constexpr (kHist) _mm256_storeu_pd(hist + k, masked(touch, h).v);
-    const V4 Fx = -fn * nx - ft * ny, Fy = -fn * ny + ft * nx;
-    vmaxd = vmax(vmaxd, delta);
-    // Per-entry (fx, fy, tq, 0) for i and (-fx, -fy, tq, 0) for j, then one add each.
-    __m256d ei0, ei1, ei2, ei3, ej0, ej1, ej2, ej3;
-    const __m256d zero = _mm256_setzero_pd();
-    transpose4(Fx.v, Fy.v, (A.a * ft).v, zero, ei0, ei1, ei2, ei3);
-    transpose4((-Fx).v, (-Fy).v, (B.a * ft).v, zero, ej0, ej1, ej2, ej3);
-    const std::int32_t* ri = row + k;
-    const std::int32_t* rj = nbr + k;
-    add_force(F, ri[0], ei0);
-    add_force(F, rj[0], ej0);
-    add_force(F, ri[1], ei1);
-    add_force(F, rj[1], ej1);
-    add_force(F, ri[2], ei2);
-    add_force(F, rj[2], ej2);
-    add_force(F, ri[3], ei3);
-    add_force(F, rj[3], ej3);
+    const auto e = evaluate<NL, TL>(p, mu, dt, A, B, h);
+    if constexpr (kHist) _mm256_storeu_pd(hist + k, h.v);
+    vmaxd = vmax(vmaxd, e.delta);
+    scatter4(F, row + k, nbr + k, e.Fx, e.Fy, A.a * e.ft, B.a * e.ft);
     if constexpr (!std::is_same_v<std::decay_t<Rec>, NoRecord>) {
-      const int on = _mm256_movemask_pd(touch.m);
-      _mm256_store_pd(o_nx, nx.v);
-      _mm256_store_pd(o_ny, ny.v);
-      _mm256_store_pd(o_d, delta.v);
-      _mm256_store_pd(o_fn, fn.v);
-      _mm256_store_pd(o_ft, ft.v);
+      const int on = _mm256_movemask_pd(e.touch.m);
+      _mm256_store_pd(o_nx, e.nx.v);
+      _mm256_store_pd(o_ny, e.ny.v);
+      _mm256_store_pd(o_d, e.delta.v);
+      _mm256_store_pd(o_fn, e.fn.v);
+      _mm256_store_pd(o_ft, e.ft.v);
       for (int l = 0; l < 4; ++l)
-        if (on & (1 << l)) rec(PairRecord{ri[l], rj[l], o_nx[l], o_ny[l], o_d[l], o_fn[l], o_ft[l]});
+        if (on & (1 << l)) rec(PairRecord{row[k + l], nbr[k + l], o_nx[l], o_ny[l], o_d[l], o_fn[l], o_ft[l]});
     }
   }
   alignas(32) double m4[4];
@@ -226,5 +242,6 @@ double pair_pass(const ContactParams& p, double mu, double dt, const PackedDisk*
   }
   return maxd;
 }
+
 
 }  // namespace shearcell
