@@ -42,10 +42,10 @@ BenchResult run_bench(const nlohmann::json& j, double warm, long steps, bool ver
     }
   if (verbose)
     std::fprintf(stderr,
-                 "bench: table %.2f disk and %.2f bump entries per disk (%.2f in the near list), %zu/%zu wall "
+                 "bench: table %.2f disk and %.2f bump entries per disk (%.2f in the force pass), %zu/%zu wall "
                  "candidates, %ld near-list refreshes\n",
                  double(w.table.nbr.size()) / w.d.n, double(w.table.bnbr.size()) / w.d.n,
-                 double(w.table.near_nbr.size()) / w.d.n, w.table.win.size(), w.table.wout.size(),
+                 double(w.table.pass_j.size()) / w.d.n, w.table.win.size(), w.table.wout.size(),
                  w.search.compactions() - compactions0);
   return {s * 1e9 / (double(steps) * w.d.n), 2.0 * contacts / w.d.n, w.search.builds() - builds0, steps, w.d.n};
 }

@@ -85,10 +85,9 @@ void compute_forces(World& w, Recorder* rec) {
   w.pairs.disk_valid = false;  // the disks move before the next pass
   const PackedDisk* __restrict P = w.pairs.disk.data();
   PackedForce* __restrict F = w.pairs.force.data();
-  const bool near = w.search.uses_near();
-  const std::int32_t* row = near ? t.near_row.data() : t.row.data();
-  const std::int32_t* nbr = near ? t.near_nbr.data() : t.nbr.data();
-  const std::size_t ne = near ? t.near_nbr.size() : t.nbr.size();
+  const std::int32_t* row = t.pass_i.data();
+  const std::int32_t* nbr = t.pass_j.data();
+  const std::size_t ne = t.pass_j.size();
   double maxd;
   if constexpr (REC) {
     maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.hist.data() : nullptr, ne, [&](const PairRecord& c) {

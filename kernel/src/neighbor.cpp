@@ -34,10 +34,8 @@ void NeighborSearch::reserve(NeighborTable& t) const {
   t.start.reserve(n + 1);
   t.nbr.reserve(12 * n + 64);
   t.row.reserve(12 * n + 64);
-  if (uses_near_) {
-    t.near_row.reserve(12 * n + 64);
-    t.near_nbr.reserve(12 * n + 64);
-  }
+  t.pass_i.reserve(12 * n + 64);
+  t.pass_j.reserve(12 * n + 64);
   t.bstart.reserve(n + 1);
   t.bnbr.reserve(6 * n + 64);
   t.brow.reserve(6 * n + 64);
@@ -190,16 +188,15 @@ void NeighborSearch::build(const Disks& d, const Bumps& b, const Ring& in, const
 
 void NeighborSearch::compact(const Disks& d, NeighborTable& t) {
   near_disp_ = 0;
-  if (!uses_near_) return;
   const std::size_t ne = t.nbr.size();
-  t.near_row.resize(ne);  // within the reserved capacity; trimmed below
-  t.near_nbr.resize(ne);
+  t.pass_i.resize(ne);  // within the reserved capacity; trimmed below
+  t.pass_j.resize(ne);
   const double* x = d.x.data();
   const double* y = d.y.data();
   const double* a = d.radius.data();
-  std::int32_t* out_i = t.near_row.data();
-  std::int32_t* out_j = t.near_nbr.data();
-  const double s = near_skin_;
+  std::int32_t* out_i = t.pass_i.data();
+  std::int32_t* out_j = t.pass_j.data();
+  const double s = uses_near_ ? near_skin_ : INFINITY;
   std::size_t m = 0;
   for (std::size_t k = 0; k < ne; ++k) {  // write every entry, keep the near ones: no branch
     const std::int32_t i = t.row[k], j = t.nbr[k];
@@ -208,8 +205,8 @@ void NeighborSearch::compact(const Disks& d, NeighborTable& t) {
     out_j[m] = j;
     m += dx * dx + dy * dy < cut * cut;
   }
-  t.near_row.resize(m);
-  t.near_nbr.resize(m);
+  t.pass_i.resize(m);
+  t.pass_j.resize(m);
   ++compactions_;
 }
 

@@ -26,10 +26,10 @@ struct NeighborTable {
   std::vector<std::int32_t> win, wout;
   std::vector<double> win_hist, wout_hist;
 
-  // The entries of the half table within the near skin: the ones the force pass evaluates
-  // (a subset refreshed far more often than the table is rebuilt). Not used, and left
-  // empty, with spring history, whose storage is aligned with the full table.
-  std::vector<std::int32_t> near_row, near_nbr;
+  // The entries (i, j) the force pass evaluates (pair_pass.hpp): those of the
+  // half table within the near skin, a subset refreshed far more often than the table is
+  // rebuilt; with spring history, whose storage is aligned with the table, all of them.
+  std::vector<std::int32_t> pass_i, pass_j;
 
   // row and brow follow from start and bstart (called after a build or a restore).
   void derive_rows() {
@@ -53,7 +53,7 @@ class NeighborSearch {
   // Rebuilds `table` for the current positions, carrying spring history over.
   void build(const Disks& d, const Bumps& b, const Ring& in, const Ring& out, NeighborTable& table);
 
-  // Refreshes table.near_* from the full table for the current positions.
+  // Refreshes table.pass_* from the table for the current positions.
   void compact(const Disks& d, NeighborTable& table);
 
   // Displacement bookkeeping, fed by the integrator (largest speed of the step) and the rings.
@@ -63,8 +63,6 @@ class NeighborSearch {
   }
   bool needs_rebuild(const Ring& in, const Ring& out) const;
   bool needs_compaction() const { return uses_near_ && 2 * near_disp_ > near_skin_; }
-  // Whether the force pass should run over table.near_* (else over the full table).
-  bool uses_near() const { return uses_near_; }
 
   double skin() const { return skin_; }
   long builds() const { return builds_; }

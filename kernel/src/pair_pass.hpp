@@ -133,16 +133,18 @@ inline double one_pair(const ContactParams& p, double mu, double dt, const Packe
   constexpr bool kHist = TL == TangentialLaw::Spring;
   const PackedDisk& a = P[i];
   const PackedDisk& b = P[j];
+  PackedForce& fi = F[i];
+  PackedForce& fj = F[j];
   double h = kHist ? *hist : 0.0;
   const auto e = evaluate<NL, TL>(p, mu, dt, Lanes<double>{a.x, a.y, a.ux, a.uy, a.wa, a.a},
                                   Lanes<double>{b.x, b.y, b.ux, b.uy, b.wa, b.a}, h);
   if constexpr (kHist) *hist = h;
-  F[i].fx = F[i].fx + e.Fx;
-  F[i].fy = F[i].fy + e.Fy;
-  F[i].tq = F[i].tq + a.a * e.ft;
-  F[j].fx = F[j].fx + -e.Fx;
-  F[j].fy = F[j].fy + -e.Fy;
-  F[j].tq = F[j].tq + b.a * e.ft;
+  fi.fx = fi.fx + e.Fx;
+  fi.fy = fi.fy + e.Fy;
+  fi.tq = fi.tq + a.a * e.ft;
+  fj.fx = fj.fx + -e.Fx;
+  fj.fy = fj.fy + -e.Fy;
+  fj.tq = fj.tq + b.a * e.ft;
   if (e.touch) rec(PairRecord{i, j, e.nx, e.ny, e.delta, e.fn, e.ft});
   return e.delta;
 }

@@ -75,11 +75,6 @@ void expect_same_bits() {
   EXPECT_LT(ra.size(), c.row.size()) << "and some that do not touch";
   EXPECT_EQ(std::memcmp(ra.data(), rb.data(), ra.size() * sizeof(PairRecord)), 0);
   EXPECT_EQ(std::memcmp(fa.data(), fb.data(), fa.size() * sizeof(PackedForce)), 0);
-  for (std::size_t i = 0; i < fa.size(); ++i)
-    if (std::memcmp(&fa[i], &fb[i], sizeof(PackedForce)) != 0) {
-      printf("disk %zu: %.17g %.17g %.17g %.17g | %.17g %.17g %.17g %.17g\n", i, fa[i].fx, fa[i].fy, fa[i].tq, fa[i].pad, fb[i].fx, fb[i].fy, fb[i].tq, fb[i].pad);
-      break;
-    }
   if (TL == TangentialLaw::Spring) {
     EXPECT_EQ(std::memcmp(ha.data(), hb.data(), ha.size() * sizeof(double)), 0);
   }
