@@ -231,7 +231,7 @@ Config parse_config(const nlohmann::json& j) {
     c.integrator = in == "verlet" ? Integrator::Verlet : in == "gear" ? Integrator::Gear : Integrator::Euler;
     c.skin = r.number("skin", 0.1 * c.species.front().diameter);
     positive(r, "skin", c.skin);
-    c.near_skin = r.number("near_skin", c.skin / 20);
+    c.near_skin = r.number("near_skin", c.skin / 40);
     positive(r, "near_skin", c.near_skin);
     if (c.near_skin > c.skin)
       r.fail("near_skin", "must be at most numerics.skin (" + fmt(c.skin) + " m), got " + fmt(c.near_skin) +

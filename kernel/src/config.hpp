@@ -73,7 +73,7 @@ struct Config {
   double tc_over_dt = 60;
   Integrator integrator = Integrator::Verlet;
   double skin = 0;             // resolved: 0.1 d_small
-  double near_skin = 0;        // resolved: skin / 20
+  double near_skin = 0;        // resolved: skin / 40
   double max_overlap_fraction = 0.5;
 
   double snap_start = 62.8, snap_interval = 0.2;

@@ -57,11 +57,21 @@ inline void wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& r
 // Eq. 7 as a drag coefficient c (force = -c v): mu_b G / |v|, regularised below v_reg and
 // capped at m / dt so that friction stops a disk but never reverses it; a disk at rest
 // feels nothing.
-template <class T>
-inline T bottom_friction(T vx, T vy, T mug, T m_over_dt, double vreg) {
-  const T speed = vsqrt(vx * vx + vy * vy);
-  return vmin(mug / vmax(speed, T(vreg)), m_over_dt);
+//
+// The coefficient is computed in single precision (IEEE, so still the same bits on every
+// machine): its sqrt and divide in double took ~1 ns per disk, a tenth of the step, for a
+// force 1e-5 of the contact forces, whose relative error is then 6e-8.
+inline double bottom_friction(double vx, double vy, float mug, float m_over_dt, float vreg) {
+  const float speed = std::sqrt(static_cast<float>(vx * vx + vy * vy));
+  return vmin(mug / vmax(speed, vreg), m_over_dt);
 }
+#if defined(SHEARCELL_SIMD4)
+inline V4 bottom_friction(V4 vx, V4 vy, const float* mug, const float* m_over_dt, float vreg) {
+  const __m128 speed = _mm_sqrt_ps(_mm256_cvtpd_ps((vx * vx + vy * vy).v));
+  const __m128 c = _mm_min_ps(_mm_div_ps(_mm_loadu_ps(mug), _mm_max_ps(speed, _mm_set1_ps(vreg))), _mm_loadu_ps(m_over_dt));
+  return _mm256_cvtps_pd(c);
+}
+#endif
 
 template <NormalLaw NL, TangentialLaw TL, bool BF, bool REC>
 void compute_forces(World& w, Recorder* rec) {
@@ -141,9 +151,9 @@ void compute_forces(World& w, Recorder* rec) {
     wall_contacts<NL, TL, REC>(w, rec, F, w.outer, t.wout, t.wout_hist, kOuterWall);
   }
   // Back to the arrays the integrators read, adding the bottom friction on the way.
-  const double vreg = w.cfg.v_reg;
-  const double* __restrict mug = w.mu_g.data();
-  const double* __restrict mdt = w.m_over_dt.data();
+  const float vreg = static_cast<float>(w.cfg.v_reg);
+  const float* __restrict mug = w.mu_g.data();
+  const float* __restrict mdt = w.m_over_dt.data();
   std::size_t i = 0;
 #if defined(SHEARCELL_SIMD4)
   for (; i + 4 <= n; i += 4) {
@@ -155,7 +165,7 @@ void compute_forces(World& w, Recorder* rec) {
     V4 Gx = gx, Gy = gy;
     if constexpr (BF) {
       const V4 ux = _mm256_loadu_pd(vx + i), uy = _mm256_loadu_pd(vy + i);
-      const V4 c = bottom_friction(ux, uy, V4(_mm256_loadu_pd(mug + i)), V4(_mm256_loadu_pd(mdt + i)), vreg);
+      const V4 c = bottom_friction(ux, uy, mug + i, mdt + i, vreg);
       Gx = Gx - c * ux;
       Gy = Gy - c * uy;
     }

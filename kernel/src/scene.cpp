@@ -117,8 +117,8 @@ Schedule build_scene(World& w) {
   w.mu_g.resize(w.d.n);
   w.m_over_dt.resize(w.d.n);
   for (std::size_t i = 0; i < w.d.n; ++i) {
-    w.mu_g[i] = c.mu_bottom * w.d.weight[i];
-    w.m_over_dt[i] = w.d.mass[i] / c.dt;
+    w.mu_g[i] = static_cast<float>(c.mu_bottom * w.d.weight[i]);
+    w.m_over_dt[i] = static_cast<float>(w.d.mass[i] / c.dt);
   }
   w.dt = c.dt;
   set_rings(w, s, 0.0);

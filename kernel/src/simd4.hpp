@@ -17,6 +17,8 @@ namespace shearcell {
 // instructions do, so both forms agree bit for bit (std::min/std::max do the opposite).
 inline double vmin(double a, double b) { return a < b ? a : b; }
 inline double vmax(double a, double b) { return a > b ? a : b; }
+inline float vmin(float a, float b) { return a < b ? a : b; }
+inline float vmax(float a, float b) { return a > b ? a : b; }
 inline double vabs(double a) { return std::fabs(a); }
 inline double vsqrt(double a) { return std::sqrt(a); }
 inline double select(bool m, double a, double b) { return m ? a : b; }

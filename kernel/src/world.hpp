@@ -43,7 +43,9 @@ struct World {
   NeighborTable table;
   NeighborSearch search;
   PairScratch pairs;  // packed copy of the disks and their force sums, for pair_pass.hpp
-  std::vector<double> mu_g, m_over_dt;  // bottom friction per disk: mu_bottom G_i, m_i / dt
+  // Bottom friction per disk, mu_bottom G_i and m_i / dt, in single precision: see
+  // bottom_friction() in forces.hpp.
+  std::vector<float> mu_g, m_over_dt;
   double t = 0, dt = 0;
   long step = 0;
   double max_delta = 0;  // largest overlap of the last force evaluation
