@@ -117,7 +117,9 @@ inline auto evaluate(const ContactParams& p, double mu, double dt, const Lanes<T
   const T dx = B.x - A.x, dy = B.y - A.y, sum = A.a + B.a;
   const T r2 = dx * dx + dy * dy;
   const auto touch = r2 < sum * sum;
-  const T dist = vsqrt(r2), inv = T(1.0) / dist;
+  // 1/dist as dist / r2: the divide runs beside the sqrt instead of after it, which
+  // shortens the longest dependency chain of the pass by ~10 cycles.
+  const T dist = vsqrt(r2), inv = dist * (T(1.0) / r2);
   const T nx = dx * inv, ny = dy * inv, delta = sum - dist;
   const ContactForceT<T> cf = contact_force<NL, TL>(p, mu, nx, ny, delta, A.ux - B.ux, A.uy - B.uy, A.wa + B.wa, h, dt);
   const T fn = masked(touch, cf.fn), ft = masked(touch, cf.ft);
