@@ -83,6 +83,15 @@ struct Same {
   using type = T;
 };
 
+// The same from the overlap and the normal and tangential relative speeds.
+template <NormalLaw NL, TangentialLaw TL, class T>
+inline ContactForceT<T> contact_force_nt(const ContactParams& p, double mu, typename Same<T>::type delta,
+                                         typename Same<T>::type vn, typename Same<T>::type vt, T& xi, double dt) {
+  const T fn = normal_force<NL>(p, delta, vn);
+  const T ft = tangential_force<TL>(p, mu, fn, vt, xi, dt);
+  return {fn, ft};
+}
+
 template <NormalLaw NL, TangentialLaw TL, class T>
 inline ContactForceT<T> contact_force(const ContactParams& p, double mu, typename Same<T>::type nx,
                                       typename Same<T>::type ny, typename Same<T>::type delta,
@@ -90,9 +99,7 @@ inline ContactForceT<T> contact_force(const ContactParams& p, double mu, typenam
                                       typename Same<T>::type spin_term, T& xi, double dt) {
   const T vn = vx * nx + vy * ny;
   const T vt = -vx * ny + vy * nx + spin_term;
-  const T fn = normal_force<NL>(p, delta, vn);
-  const T ft = tangential_force<TL>(p, mu, fn, vt, xi, dt);
-  return {fn, ft};
+  return contact_force_nt<NL, TL>(p, mu, delta, vn, vt, xi, dt);
 }
 
 }  // namespace shearcell

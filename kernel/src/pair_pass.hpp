@@ -121,7 +121,11 @@ inline auto evaluate(const ContactParams& p, double mu, double dt, const Lanes<T
   // shortens the longest dependency chain of the pass by ~10 cycles.
   const T dist = vsqrt(r2), inv = dist * (T(1.0) / r2);
   const T nx = dx * inv, ny = dy * inv, delta = sum - dist;
-  const ContactForceT<T> cf = contact_force<NL, TL>(p, mu, nx, ny, delta, A.ux - B.ux, A.uy - B.uy, A.wa + B.wa, h, dt);
+  // The relative speeds projected on the unnormalised (dx, dy) while the sqrt and divide
+  // run, then one multiply by 1/dist: again a shorter chain.
+  const T ux = A.ux - B.ux, uy = A.uy - B.uy;
+  const T vn = (ux * dx + uy * dy) * inv, vt = (-ux * dy + uy * dx) * inv + (A.wa + B.wa);
+  const ContactForceT<T> cf = contact_force_nt<NL, TL>(p, mu, delta, vn, vt, h, dt);
   const T fn = masked(touch, cf.fn), ft = masked(touch, cf.ft);
   if constexpr (TL == TangentialLaw::Spring) h = masked(touch, h);
   const T Fx = -fn * nx - ft * ny, Fy = -fn * ny + ft * nx;
