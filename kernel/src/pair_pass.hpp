@@ -98,10 +98,12 @@ struct NoRecord {
 
 namespace pair_detail {
 
-// The two partners of one entry (T = double) or of several (T = V4, V8), lane by lane.
+// One entry (T = double) or four (T = V4), lane by lane: the separation and relative
+// velocity of j from i, and what the law needs of each partner.
 template <class T>
-struct Lanes {
-  T x, y, ux, uy, wa, a;
+struct PairLanes {
+  T dx, dy, dux, duy;  // x_j - x_i, ..., u_j - u_i
+  T ai, aj, wsum;      // radii, and w_i a_i + w_j a_j
 };
 
 template <class T, class M>
@@ -110,21 +112,21 @@ struct Evaluated {
   T nx, ny, delta, fn, ft, Fx, Fy;  // Fx, Fy: force on i
 };
 
-// The contact of i (A) and j (B): geometry, law, and the mask for non-touching entries.
+// The contact of one entry: geometry, law, and the mask for non-touching entries.
 // h is the spring elongation, read and written by the Spring law only.
 template <NormalLaw NL, TangentialLaw TL, class T>
-inline auto evaluate(const ContactParams& p, double mu, double dt, const Lanes<T>& A, const Lanes<T>& B, T& h) {
-  const T dx = B.x - A.x, dy = B.y - A.y, sum = A.a + B.a;
+inline auto evaluate(const ContactParams& p, double mu, double dt, const PairLanes<T>& L, T& h) {
+  const T dx = L.dx, dy = L.dy, sum = L.ai + L.aj;
   const T r2 = dx * dx + dy * dy;
   const auto touch = r2 < sum * sum;
   // 1/dist as dist / r2: the divide runs beside the sqrt instead of after it, which
   // shortens the longest dependency chain of the pass by ~10 cycles.
   const T dist = vsqrt(r2), inv = dist * (T(1.0) / r2);
   const T nx = dx * inv, ny = dy * inv, delta = sum - dist;
-  // The relative speeds projected on the unnormalised (dx, dy) while the sqrt and divide
-  // run, then one multiply by 1/dist: again a shorter chain.
-  const T ux = A.ux - B.ux, uy = A.uy - B.uy;
-  const T vn = (ux * dx + uy * dy) * inv, vt = (-ux * dy + uy * dx) * inv + (A.wa + B.wa);
+  // The relative speeds (of i from j) projected on the unnormalised (dx, dy) while the
+  // sqrt and divide run, then one multiply by 1/dist: again a shorter chain.
+  const T ux = -L.dux, uy = -L.duy;
+  const T vn = (ux * dx + uy * dy) * inv, vt = (-ux * dy + uy * dx) * inv + L.wsum;
   const ContactForceT<T> cf = contact_force_nt<NL, TL>(p, mu, delta, vn, vt, h, dt);
   const T fn = masked(touch, cf.fn), ft = masked(touch, cf.ft);
   if constexpr (TL == TangentialLaw::Spring) h = masked(touch, h);
@@ -142,8 +144,8 @@ inline double one_pair(const ContactParams& p, double mu, double dt, const Packe
   PackedForce& fi = F[i];
   PackedForce& fj = F[j];
   double h = kHist ? *hist : 0.0;
-  const auto e = evaluate<NL, TL>(p, mu, dt, Lanes<double>{a.x, a.y, a.ux, a.uy, a.wa, a.a},
-                                  Lanes<double>{b.x, b.y, b.ux, b.uy, b.wa, b.a}, h);
+  const auto e = evaluate<NL, TL>(
+      p, mu, dt, PairLanes<double>{b.x - a.x, b.y - a.y, b.ux - a.ux, b.uy - a.uy, a.a, b.a, a.wa + b.wa}, h);
   if constexpr (kHist) *hist = h;
   fi.fx = fi.fx + e.Fx;
   fi.fy = fi.fy + e.Fy;
@@ -167,20 +169,34 @@ inline void transpose4(__m256d a0, __m256d a1, __m256d a2, __m256d a3, __m256d& 
   c3 = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
-inline Lanes<V4> load4(const PackedDisk* P, const std::int32_t* idx) {
-  const double* p0 = &P[idx[0]].x;
-  const double* p1 = &P[idx[1]].x;
-  const double* p2 = &P[idx[2]].x;
-  const double* p3 = &P[idx[3]].x;
-  Lanes<V4> l;
+// Four entries: the (x, y, ux, uy) rows are subtracted before the transpose (one
+// transpose instead of two), the (wa, a) halves are interleaved per side.
+inline PairLanes<V4> load4(const PackedDisk* P, const std::int32_t* ri, const std::int32_t* rj) {
+  const double* i0 = &P[ri[0]].x;
+  const double* i1 = &P[ri[1]].x;
+  const double* i2 = &P[ri[2]].x;
+  const double* i3 = &P[ri[3]].x;
+  const double* j0 = &P[rj[0]].x;
+  const double* j1 = &P[rj[1]].x;
+  const double* j2 = &P[rj[2]].x;
+  const double* j3 = &P[rj[3]].x;
+  PairLanes<V4> l;
   __m256d c0, c1, c2, c3;
-  transpose4(_mm256_load_pd(p0), _mm256_load_pd(p1), _mm256_load_pd(p2), _mm256_load_pd(p3), c0, c1, c2, c3);
-  l.x = c0, l.y = c1, l.ux = c2, l.uy = c3;
+  transpose4(_mm256_sub_pd(_mm256_load_pd(j0), _mm256_load_pd(i0)), _mm256_sub_pd(_mm256_load_pd(j1), _mm256_load_pd(i1)),
+             _mm256_sub_pd(_mm256_load_pd(j2), _mm256_load_pd(i2)), _mm256_sub_pd(_mm256_load_pd(j3), _mm256_load_pd(i3)),
+             c0, c1, c2, c3);
+  l.dx = c0, l.dy = c1, l.dux = c2, l.duy = c3;
   // (wa, a) of lanes 0 and 2, and of lanes 1 and 3, then interleave.
-  const __m256d q02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(p0 + 4)), _mm_load_pd(p2 + 4), 1);
-  const __m256d q13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(p1 + 4)), _mm_load_pd(p3 + 4), 1);
-  l.wa = _mm256_unpacklo_pd(q02, q13);
-  l.a = _mm256_unpackhi_pd(q02, q13);
+  auto halves = [](const double* p0, const double* p1, const double* p2, const double* p3, __m256d& wa, __m256d& a) {
+    const __m256d q02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(p0 + 4)), _mm_load_pd(p2 + 4), 1);
+    const __m256d q13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(p1 + 4)), _mm_load_pd(p3 + 4), 1);
+    wa = _mm256_unpacklo_pd(q02, q13);
+    a = _mm256_unpackhi_pd(q02, q13);
+  };
+  __m256d wai, ai, waj, aj;
+  halves(i0, i1, i2, i3, wai, ai);
+  halves(j0, j1, j2, j3, waj, aj);
+  l.ai = ai, l.aj = aj, l.wsum = _mm256_add_pd(wai, waj);
   return l;
 }
 
@@ -223,12 +239,12 @@ double pair_pass(const ContactParams& p, double mu, double dt, const PackedDisk*
   V4 vmaxd(-1e300);
   alignas(32) double o_nx[4], o_ny[4], o_d[4], o_fn[4], o_ft[4];
   for (; k + 4 <= ne; k += 4) {
-    const Lanes<V4> A = load4(P, row + k), B = load4(P, nbr + k);
+    const PairLanes<V4> L = load4(P, row + k, nbr + k);
     V4 h = kHist ? V4(_mm256_loadu_pd(hist + k)) : V4(0.0);
-    const auto e = evaluate<NL, TL>(p, mu, dt, A, B, h);
+    const auto e = evaluate<NL, TL>(p, mu, dt, L, h);
     if constexpr (kHist) _mm256_storeu_pd(hist + k, h.v);
     vmaxd = vmax(vmaxd, e.delta);
-    scatter4(F, row + k, nbr + k, e.Fx, e.Fy, A.a * e.ft, B.a * e.ft);
+    scatter4(F, row + k, nbr + k, e.Fx, e.Fy, L.ai * e.ft, L.aj * e.ft);
     if constexpr (!std::is_same_v<std::decay_t<Rec>, NoRecord>) {
       const int on = _mm256_movemask_pd(e.touch.m);
       _mm256_store_pd(o_nx, e.nx.v);
