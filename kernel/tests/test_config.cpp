@@ -78,6 +78,9 @@ TEST(Config, SnapshotsAfterTheEnd) {
 }
 TEST(Config, LatticeTooTight) { expect_error({{"fill", {{"lattice_spacing", 0.005}}}}, "fill.lattice_spacing", "largest diameter"); }
 TEST(Config, BothGammaAndRestitution) { expect_error({{"contact", {{"gamma_n", 0.1}, {"e_n", 0.5}}}}, "contact.e_n", "not both"); }
+TEST(Config, NearSkinAboveSkin) {
+  expect_error({{"numerics", {{"skin", 1e-4}, {"near_skin", 2e-4}}}}, "numerics.near_skin", "must be at most numerics.skin");
+}
 
 TEST(Cli, InvalidConfigExitsTwoWithTheKey) {
   const auto dir = std::filesystem::temp_directory_path();
