@@ -115,8 +115,8 @@ properties:
       tc_over_dt: {type: [number, "null"], minimum: 5, description: "dt = t_c / this (t_c of a species-0 pair)", default: 60}
       integrator: {enum: [verlet, gear, euler], description: "velocity Verlet (paper), Gear predictor-corrector, symplectic Euler", default: verlet}
       skin: {type: [number, "null"], exclusiveMinimum: 0, description: "Verlet skin (m); null: 0.1 d_small", default: null}
+      near_skin: {type: [number, "null"], exclusiveMinimum: 0, description: "the force pass evaluates the table entries within this gap (m), a list refreshed when a disk moved half of it; null: skin / 40", default: null}
       max_overlap_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "stop (exit 3) beyond this overlap / smaller radius", default: 0.5}
-      sort_interval: {type: ["null", integer], minimum: 0, description: "re-sort disks by cell every this many rebuilds; null (default): the kernel's own choice (the kernel rejects this documented key, see NOTES-kernel.md)", default: null}
   output:
     type: object
     additionalProperties: false
