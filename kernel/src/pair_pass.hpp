@@ -127,8 +127,9 @@ inline auto evaluate(const ContactParams& p, double mu, double dt, const PairLan
   // sqrt and divide run, then one multiply by 1/dist: again a shorter chain.
   const T ux = -L.dux, uy = -L.duy;
   const T vn = (ux * dx + uy * dy) * inv, vt = (-ux * dy + uy * dx) * inv + L.wsum;
-  const ContactForceT<T> cf = contact_force_nt<NL, TL>(p, mu, delta, vn, vt, h, dt);
-  const T fn = masked(touch, cf.fn), ft = masked(touch, cf.ft);
+  // Masking f_n before the tangential law makes its cap mu f_n zero, so f_t is zero too.
+  const T fn = masked(touch, normal_force<NL>(p, delta, vn));
+  const T ft = tangential_force<TL>(p, mu, fn, vt, h, dt);
   if constexpr (TL == TangentialLaw::Spring) h = masked(touch, h);
   const T Fx = -fn * nx - ft * ny, Fy = -fn * ny + ft * nx;
   return Evaluated<T, decltype(touch)>{touch, nx, ny, delta, fn, ft, Fx, Fy};
