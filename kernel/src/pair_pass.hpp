@@ -8,7 +8,8 @@
 //    (AVX2 gathers cost more than scalar loads on the machines we measured);
 //  - one flat loop over the entries (row[k], nbr[k]) rather than a loop per disk, so
 //    blocks of four are full;
-//  - no branch on contact: ~40% of the entries are in the skin but not touching, they are
+//  - no branch on contact: a fifth of the entries (of the near list; two fifths of the
+//    full table, with spring history) do not touch, in no predictable order; they are
 //    evaluated and masked to zero force (r2 > 0 for them, so nothing is 0 * inf);
 //  - forces summed into a packed (fx, fy, torque) record per disk, one vector add per
 //    partner, in entry order, so the sum does not depend on how entries fall into blocks.
