@@ -12,6 +12,29 @@
 
 namespace shearcell {
 
+// A contact of disk i with a partner of prescribed motion (a ring's cylinder or one of its
+// bumps, id j of kind `kind`): the force goes to the disk alone; on recording steps its
+// moment about the axis goes to that ring's torque.
+template <bool REC>
+inline void ring_contact(PackedForce& f, Recorder* rec, const ContactParams& p, bool inner, std::int32_t i,
+                         std::int32_t j, PartnerKind kind, double xi, double yi, double ai, double nx, double ny,
+                         double delta, const ContactForce& cf) {
+  const double Fx = -cf.fn * nx - cf.ft * ny, Fy = -cf.fn * ny + cf.ft * nx;
+  f.fx += Fx;
+  f.fy += Fy;
+  f.tq += ai * cf.ft;
+  if constexpr (REC) {
+    const double cx = xi + ai * nx, cy = yi + ai * ny;
+    (inner ? rec->torque_inner : rec->torque_outer) += -(cx * Fy - cy * Fx);
+    rec->elastic_energy += 0.5 * p.k_n * delta * delta;
+    rec->max_overlap = std::max(rec->max_overlap, delta);
+    ++rec->n_contacts;
+    if (rec->want_contacts) rec->rows.push_back({i, j, kind, float(nx), float(ny), float(cf.fn), float(cf.ft)});
+  } else {
+    (void)rec, (void)p, (void)inner, (void)i, (void)j, (void)kind, (void)xi, (void)yi, (void)delta;
+  }
+}
+
 template <NormalLaw NL, TangentialLaw TL, bool REC>
 inline void wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& ring,
                           const std::vector<std::int32_t>& list, std::vector<double>& hist, PartnerKind kind) {
@@ -36,20 +59,8 @@ inline void wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& r
     const double wx = -om * R * uy + vr * ux, wy = om * R * ux + vr * uy;  // wall surface velocity
     const ContactForce cf = contact_force<NL, TL>(p, mu, nx, ny, delta, d.ux[i] - wx, d.uy[i] - wy,
                                                   d.uw[i] * ai, xi, dt);
-    const double Fx = -cf.fn * nx - cf.ft * ny, Fy = -cf.fn * ny + cf.ft * nx;
-    F[i].fx += Fx;
-    F[i].fy += Fy;
-    F[i].tq += ai * cf.ft;
+    ring_contact<REC>(F[i], rec, p, ring.inner, i, 0, kind, x, y, ai, nx, ny, delta, cf);
     maxd = std::max(maxd, delta);
-    if constexpr (REC) {
-      const double cx = x + ai * nx, cy = y + ai * ny;
-      (ring.inner ? rec->torque_inner : rec->torque_outer) += -(cx * Fy - cy * Fx);
-      rec->elastic_energy += 0.5 * p.k_n * delta * delta;
-      rec->max_overlap = std::max(rec->max_overlap, delta);
-      ++rec->n_contacts;
-      if (rec->want_contacts)
-        rec->rows.push_back({i, 0, kind, float(nx), float(ny), float(cf.fn), float(cf.ft)});
-    }
   }
   w.max_delta = maxd;
 }
@@ -127,23 +138,10 @@ void compute_forces(World& w, Recorder* rec) {
     const double nx = dx * inv, ny = dy * inv, delta = sum - dist;
     const ContactForce cf = contact_force<NL, TL>(p, mub, nx, ny, delta, vx[i] - b.vx[j], vy[i] - b.vy[j],
                                                   om[i] * ai + b.w[j] * aj, h, dt);
-    const double Fx = -cf.fn * nx - cf.ft * ny, Fy = -cf.fn * ny + cf.ft * nx;
-    F[i].fx += Fx;
-    F[i].fy += Fy;
-    F[i].tq += ai * cf.ft;
+    const bool inner = static_cast<std::size_t>(j) < b.n_inner;
+    const std::int32_t id = inner ? j : j - static_cast<std::int32_t>(b.n_inner);  // per-ring bump id
+    ring_contact<REC>(F[i], rec, p, inner, i, id, inner ? kInnerBump : kOuterBump, xi, yi, ai, nx, ny, delta, cf);
     maxd = std::max(maxd, delta);
-    if constexpr (REC) {
-      const bool inner = static_cast<std::size_t>(j) < b.n_inner;
-      const double cx = xi + ai * nx, cy = yi + ai * ny;
-      (inner ? rec->torque_inner : rec->torque_outer) += -(cx * Fy - cy * Fx);
-      rec->elastic_energy += 0.5 * p.k_n * delta * delta;
-      rec->max_overlap = std::max(rec->max_overlap, delta);
-      ++rec->n_contacts;
-      if (rec->want_contacts) {
-        const auto jj = inner ? j : j - static_cast<std::int32_t>(b.n_inner);
-        rec->rows.push_back({i, jj, inner ? kInnerBump : kOuterBump, float(nx), float(ny), float(cf.fn), float(cf.ft)});
-      }
-    }
   }
   w.max_delta = maxd;
   if (w.cfg.walls_enabled) {
