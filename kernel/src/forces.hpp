@@ -111,7 +111,7 @@ void compute_forces(World& w, Recorder* rec) {
   const std::size_t ne = t.pass_j.size();
   double maxd;
   if constexpr (REC) {
-    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.hist.data() : nullptr, ne, [&](const PairRecord& c) {
+    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, [&](const PairRecord& c) {
                                rec->elastic_energy += 0.5 * p.k_n * c.delta * c.delta;
                                rec->max_overlap = std::max(rec->max_overlap, c.delta);
                                ++rec->n_contacts;
@@ -119,7 +119,7 @@ void compute_forces(World& w, Recorder* rec) {
                                  rec->rows.push_back({c.i, c.j, kDisk, float(c.nx), float(c.ny), float(c.fn), float(c.ft)});
                              });
   } else {
-    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.hist.data() : nullptr, ne, NoRecord{});
+    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, NoRecord{});
   }
   maxd = std::max(maxd, 0.0);
   // Disk-bump entries are few (~0.1 per disk) and mostly touching: a plain branchy loop.

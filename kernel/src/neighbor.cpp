@@ -11,9 +11,7 @@ void NeighborSearch::setup(std::size_t n_disks, std::size_t n_bumps, double exte
   n_bumps_ = n_bumps;
   skin_ = skin;
   near_skin_ = near_skin;
-  // A near list only pays when it is thinner than the table, and spring history is
-  // stored per table entry.
-  uses_near_ = !keep_history && near_skin < skin;
+  uses_near_ = near_skin < skin;  // a near list only pays when it is thinner than the table
   keep_history_ = keep_history;
   walls_ = walls;
   cell_ = 2 * rmax + skin;
@@ -36,6 +34,10 @@ void NeighborSearch::reserve(NeighborTable& t) const {
   t.row.reserve(12 * n + 64);
   t.pass_i.reserve(12 * n + 64);
   t.pass_j.reserve(12 * n + 64);
+  if (keep_history_) {
+    t.pass_k.reserve(12 * n + 64);
+    t.pass_hist.reserve(12 * n + 64);
+  }
   t.bstart.reserve(n + 1);
   t.bnbr.reserve(6 * n + 64);
   t.brow.reserve(6 * n + 64);
@@ -112,7 +114,12 @@ inline double carry(const std::vector<std::int32_t>& keys, const std::vector<dou
 
 void NeighborSearch::build(const Disks& d, const Bumps& b, const Ring& in, const Ring& out,
                            NeighborTable& t) {
-  if (keep_history_) std::swap(old_, t);
+  if (keep_history_) {
+    t.store_pass_history();  // the carry below reads the table's history
+    std::swap(old_, t);
+    t.pass_k.clear();  // stale (two builds old): nothing to store back
+    t.pass_hist.clear();
+  }
   t.start.clear();
   t.nbr.clear();
   t.hist.clear();
@@ -183,14 +190,16 @@ void NeighborSearch::build(const Disks& d, const Bumps& b, const Ring& in, const
   disk_disp_ = 0;
   remember_rings(in, out);
   ++builds_;
-  compact(d, t);
+  select(d, t, false);
 }
 
-void NeighborSearch::compact(const Disks& d, NeighborTable& t) {
+void NeighborSearch::select(const Disks& d, NeighborTable& t, bool sync) {
   near_disp_ = 0;
+  if (keep_history_ && sync) t.store_pass_history();
   const std::size_t ne = t.nbr.size();
   t.pass_i.resize(ne);  // within the reserved capacity; trimmed below
   t.pass_j.resize(ne);
+  if (keep_history_) t.pass_k.resize(ne);
   const double* x = d.x.data();
   const double* y = d.y.data();
   const double* a = d.radius.data();
@@ -203,10 +212,16 @@ void NeighborSearch::compact(const Disks& d, NeighborTable& t) {
     const double dx = x[j] - x[i], dy = y[j] - y[i], cut = a[i] + a[j] + s;
     out_i[m] = i;
     out_j[m] = j;
+    if (keep_history_) t.pass_k[m] = static_cast<std::int32_t>(k);
     m += dx * dx + dy * dy < cut * cut;
   }
   t.pass_i.resize(m);
   t.pass_j.resize(m);
+  if (keep_history_) {
+    t.pass_k.resize(m);
+    t.pass_hist.resize(m);
+    for (std::size_t q = 0; q < m; ++q) t.pass_hist[q] = t.hist[t.pass_k[q]];
+  }
   ++compactions_;
 }
 

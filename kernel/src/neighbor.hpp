@@ -28,8 +28,15 @@ struct NeighborTable {
 
   // The entries (i, j) the force pass evaluates (pair_pass.hpp): those of the
   // half table within the near skin, a subset refreshed far more often than the table is
-  // rebuilt; with spring history, whose storage is aligned with the table, all of them.
-  std::vector<std::int32_t> pass_i, pass_j;
+  // rebuilt. With spring history, pass_k is each one's table entry and pass_hist its
+  // elongation while it is in the list (hist holds it otherwise).
+  std::vector<std::int32_t> pass_i, pass_j, pass_k;
+  std::vector<double> pass_hist;
+
+  // Writes the pass list's spring elongations back to the table's.
+  void store_pass_history() {
+    for (std::size_t m = 0; m < pass_k.size(); ++m) hist[pass_k[m]] = pass_hist[m];
+  }
 
   // row and brow follow from start and bstart (called after a build or a restore).
   void derive_rows() {
@@ -54,7 +61,7 @@ class NeighborSearch {
   void build(const Disks& d, const Bumps& b, const Ring& in, const Ring& out, NeighborTable& table);
 
   // Refreshes table.pass_* from the table for the current positions.
-  void compact(const Disks& d, NeighborTable& table);
+  void compact(const Disks& d, NeighborTable& table) { select(d, table, true); }
 
   // Displacement bookkeeping, fed by the integrator (largest speed of the step) and the rings.
   void add_disk_motion(double distance) {
@@ -81,6 +88,8 @@ class NeighborSearch {
   void bin(const std::vector<double>& x, const std::vector<double>& y, std::size_t n,
            std::vector<std::int32_t>& cstart, std::vector<std::int32_t>& items);
   int cell_of(double x, double y) const;
+  // compact(); `sync`: first store the current list's spring history in the table.
+  void select(const Disks& d, NeighborTable& table, bool sync);
   void remember_rings(const Ring& in, const Ring& out);
 
   std::size_t n_disks_ = 0, n_bumps_ = 0;

@@ -235,8 +235,8 @@ void Simulation::write_checkpoint(const std::string& out) {
     }
     for (const auto* v : {&w_.b.x, &w_.b.y, &w_.b.vx, &w_.b.vy, &w_.b.w}) b.vec(*v);
     const NeighborTable& t = w_.table;
-    for (const auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout, &t.pass_i, &t.pass_j}) b.vec(*v);
-    for (const auto* v : {&t.hist, &t.bhist, &t.win_hist, &t.wout_hist}) b.vec(*v);
+    for (const auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout, &t.pass_i, &t.pass_j, &t.pass_k}) b.vec(*v);
+    for (const auto* v : {&t.hist, &t.bhist, &t.win_hist, &t.wout_hist, &t.pass_hist}) b.vec(*v);
     b.pod(w_.search.bookkeeping());
     b.vec(stepper_->integrator_state());
     b.vec(out_.initial_pos);
@@ -268,8 +268,8 @@ void Simulation::read_checkpoint(const std::string& out) {
   }
   for (auto* v : {&w_.b.x, &w_.b.y, &w_.b.vx, &w_.b.vy, &w_.b.w}) b.vec(*v);
   NeighborTable& t = w_.table;
-  for (auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout, &t.pass_i, &t.pass_j}) b.vec(*v);
-  for (auto* v : {&t.hist, &t.bhist, &t.win_hist, &t.wout_hist}) b.vec(*v);
+  for (auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout, &t.pass_i, &t.pass_j, &t.pass_k}) b.vec(*v);
+  for (auto* v : {&t.hist, &t.bhist, &t.win_hist, &t.wout_hist, &t.pass_hist}) b.vec(*v);
   t.derive_rows();
   w_.search.restore(b.pod<NeighborSearch::Bookkeeping>());
   std::vector<double> is;

@@ -2,7 +2,8 @@
 // evaluates; it must never miss a contact between its refreshes. Entries outside it add
 // exactly zero, so a run with a thin near list must give the same trajectory, bit for bit,
 // as one that evaluates the whole table (near_skin = skin), through many refreshes and
-// rebuilds of a dense packing sheared by a rough rotating ring.
+// rebuilds of a dense packing sheared by a rough rotating ring, for the default law and
+// for the spring law, whose history must follow its entries.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -20,7 +21,7 @@ struct Outcome {
   long builds, compactions;
 };
 
-Outcome run(double near_fraction) {
+Outcome run(double near_fraction, const nlohmann::json& contact) {
   std::mt19937_64 g(3);
   std::uniform_real_distribution<double> u(0, 1);
   const double rin = 0.03, rout = 0.09;
@@ -33,7 +34,7 @@ Outcome run(double near_fraction) {
     for (const Disk& e : disks) ok = ok && std::hypot(d.x - e.x, d.y - e.y) > 0.95 * (d.radius + e.radius);
     if (ok) disks.push_back(d);
   }
-  nlohmann::json cfg = particles_config(disks, nlohmann::json::object(), 2.0);
+  nlohmann::json cfg = particles_config(disks, contact, 2.0);
   cfg["walls"] = {{"enabled", true},
                   {"inner", {{"radius", rin}, {"omega", 3.0}}},
                   {"outer", {{"radius", rout}, {"omega", 0.0}}}};
@@ -46,10 +47,8 @@ Outcome run(double near_fraction) {
   return {w.d.x, w.d.y, w.d.vx, w.search.builds(), w.search.compactions()};
 }
 
-}  // namespace
-
-TEST(NearList, ThinListGivesTheTrajectoryOfTheWholeTable) {
-  const Outcome thin = run(1.0 / 40), whole = run(1.0);
+void expect_same_trajectory(const nlohmann::json& contact) {
+  const Outcome thin = run(1.0 / 40, contact), whole = run(1.0, contact);
   EXPECT_GT(thin.compactions, 10 * thin.builds) << "the thin list should be refreshed many times between rebuilds";
   EXPECT_GT(thin.builds, 5) << "the span should include rebuilds";
   EXPECT_EQ(thin.builds, whole.builds);
@@ -57,4 +56,14 @@ TEST(NearList, ThinListGivesTheTrajectoryOfTheWholeTable) {
   EXPECT_EQ(std::memcmp(thin.x.data(), whole.x.data(), thin.x.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(thin.y.data(), whole.y.data(), thin.y.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(thin.vx.data(), whole.vx.data(), thin.vx.size() * sizeof(double)), 0);
+}
+
+}  // namespace
+
+TEST(NearList, ThinListGivesTheTrajectoryOfTheWholeTable) { expect_same_trajectory(nlohmann::json::object()); }
+
+// With Eq. 5 springs the elongations move between the list and the table at every refresh
+// and rebuild; none may be lost.
+TEST(NearList, SpringHistorySurvivesRefreshesAndRebuilds) {
+  expect_same_trajectory({{"tangential_law", "spring"}, {"alpha", 0.5}});
 }
