@@ -26,10 +26,7 @@ inline void ring_contact(PackedForce& f, Recorder* rec, const ContactParams& p, 
   if constexpr (REC) {
     const double cx = xi + ai * nx, cy = yi + ai * ny;
     (inner ? rec->torque_inner : rec->torque_outer) += -(cx * Fy - cy * Fx);
-    rec->elastic_energy += 0.5 * p.k_n * delta * delta;
-    rec->max_overlap = std::max(rec->max_overlap, delta);
-    ++rec->n_contacts;
-    if (rec->want_contacts) rec->rows.push_back({i, j, kind, float(nx), float(ny), float(cf.fn), float(cf.ft)});
+    rec->add(i, j, kind, nx, ny, cf.fn, cf.ft, delta, p.k_n);
   } else {
     (void)rec, (void)p, (void)inner, (void)i, (void)j, (void)kind, (void)xi, (void)yi, (void)delta;
   }
@@ -90,7 +87,7 @@ void compute_forces(World& w, Recorder* rec) {
   Disks& d = w.d;
   const Bumps& b = w.b;
   NeighborTable& t = w.table;
-  const ContactParams p = w.cfg.law;  // by value: stores through fx[j] cannot alias it
+  const ContactParams p = w.cfg.law;  // by value: the force stores cannot alias it
   const double mu = w.cfg.mu_disk, mub = w.cfg.mu_bump, dt = w.dt;
   const std::size_t n = d.n;
   double* __restrict fx = d.fx.data();
@@ -112,12 +109,8 @@ void compute_forces(World& w, Recorder* rec) {
   double maxd;
   if constexpr (REC) {
     maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, [&](const PairRecord& c) {
-                               rec->elastic_energy += 0.5 * p.k_n * c.delta * c.delta;
-                               rec->max_overlap = std::max(rec->max_overlap, c.delta);
-                               ++rec->n_contacts;
-                               if (rec->want_contacts)
-                                 rec->rows.push_back({c.i, c.j, kDisk, float(c.nx), float(c.ny), float(c.fn), float(c.ft)});
-                             });
+      rec->add(c.i, c.j, kDisk, c.nx, c.ny, c.fn, c.ft, c.delta, p.k_n);
+    });
   } else {
     maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, NoRecord{});
   }

@@ -58,40 +58,35 @@ struct VerletIntegrator {
     const double* __restrict ii = d.inv_inertia.data();
     const double* __restrict rad = d.radius.data();
     PackedDisk* __restrict P = w.pairs.disk.data();
-    const bool pack = w.pairs.disk.size() == d.n;
     double vmax2 = 0;
     std::size_t i = 0;
 #if defined(SHEARCELL_SIMD4)
-    if (pack) {
-      V4 vm(0.0);
-      for (; i + 4 <= d.n; i += 4) {
-        const V4 ax = V4(_mm256_loadu_pd(fx + i)) * V4(_mm256_loadu_pd(im + i));
-        const V4 ay = V4(_mm256_loadu_pd(fy + i)) * V4(_mm256_loadu_pd(im + i));
-        const V4 aw = V4(_mm256_loadu_pd(tq + i)) * V4(_mm256_loadu_pd(ii + i));
-        const V4 ux = V4(_mm256_loadu_pd(vx + i)) + V4(dt) * ax;
-        const V4 uy = V4(_mm256_loadu_pd(vy + i)) + V4(dt) * ay;
-        const V4 uw = V4(_mm256_loadu_pd(om + i)) + V4(dt) * aw;
-        _mm256_storeu_pd(vx + i, ux.v);
-        _mm256_storeu_pd(vy + i, uy.v);
-        _mm256_storeu_pd(om + i, uw.v);
-        const V4 X = V4(_mm256_loadu_pd(x + i)) + V4(dt) * ux;
-        const V4 Y = V4(_mm256_loadu_pd(y + i)) + V4(dt) * uy;
-        _mm256_storeu_pd(x + i, X.v);
-        _mm256_storeu_pd(y + i, Y.v);
-        const V4 qx = predict_ ? ux + V4(hdt) * ax : ux;
-        const V4 qy = predict_ ? uy + V4(hdt) * ay : uy;
-        const V4 qw = predict_ ? uw + V4(hdt) * aw : uw;
-        _mm256_storeu_pd(px + i, qx.v);
-        _mm256_storeu_pd(py + i, qy.v);
-        _mm256_storeu_pd(pw + i, qw.v);
-        vm = vmax(vm, ux * ux + uy * uy);
-        const V4 A = _mm256_loadu_pd(rad + i);
-        store_packed4(P + i, X.v, Y.v, qx.v, qy.v, (qw * A).v, A.v);
-      }
-      alignas(32) double m4[4];
-      _mm256_store_pd(m4, vm.v);
-      for (double m : m4) vmax2 = vmax(vmax2, m);
+    V4 vm(0.0);
+    for (; i + 4 <= d.n; i += 4) {
+      const V4 ax = V4(_mm256_loadu_pd(fx + i)) * V4(_mm256_loadu_pd(im + i));
+      const V4 ay = V4(_mm256_loadu_pd(fy + i)) * V4(_mm256_loadu_pd(im + i));
+      const V4 aw = V4(_mm256_loadu_pd(tq + i)) * V4(_mm256_loadu_pd(ii + i));
+      const V4 ux = V4(_mm256_loadu_pd(vx + i)) + V4(dt) * ax;
+      const V4 uy = V4(_mm256_loadu_pd(vy + i)) + V4(dt) * ay;
+      const V4 uw = V4(_mm256_loadu_pd(om + i)) + V4(dt) * aw;
+      _mm256_storeu_pd(vx + i, ux.v);
+      _mm256_storeu_pd(vy + i, uy.v);
+      _mm256_storeu_pd(om + i, uw.v);
+      const V4 X = V4(_mm256_loadu_pd(x + i)) + V4(dt) * ux;
+      const V4 Y = V4(_mm256_loadu_pd(y + i)) + V4(dt) * uy;
+      _mm256_storeu_pd(x + i, X.v);
+      _mm256_storeu_pd(y + i, Y.v);
+      const V4 qx = predict_ ? ux + V4(hdt) * ax : ux;
+      const V4 qy = predict_ ? uy + V4(hdt) * ay : uy;
+      const V4 qw = predict_ ? uw + V4(hdt) * aw : uw;
+      _mm256_storeu_pd(px + i, qx.v);
+      _mm256_storeu_pd(py + i, qy.v);
+      _mm256_storeu_pd(pw + i, qw.v);
+      vm = vmax(vm, ux * ux + uy * uy);
+      const V4 A = _mm256_loadu_pd(rad + i);
+      store_packed4(P + i, X.v, Y.v, qx.v, qy.v, (qw * A).v, A.v);
     }
+    vmax2 = hmax(vm);
 #endif
     for (; i < d.n; ++i) {
       const double ax = fx[i] * im[i], ay = fy[i] * im[i], aw = tq[i] * ii[i];
@@ -105,9 +100,9 @@ struct VerletIntegrator {
       py[i] = predict_ ? uy + hdt * ay : uy;
       pw[i] = predict_ ? uw + hdt * aw : uw;
       vmax2 = vmax(vmax2, ux * ux + uy * uy);
-      if (pack) P[i] = {x[i], y[i], px[i], py[i], pw[i] * rad[i], rad[i], 0.0, 0.0};
+      P[i] = {x[i], y[i], px[i], py[i], pw[i] * rad[i], rad[i], 0.0, 0.0};
     }
-    w.pairs.disk_valid = pack;
+    w.pairs.disk_valid = true;
     w.search.add_disk_motion(std::sqrt(vmax2) * dt);
   }
   void kick(World& w, double frac) {

@@ -15,8 +15,7 @@ namespace shearcell {
 
 struct NeighborTable {
   // Disk-disk half table.
-  // row[k] is the i of entry k, so the force pass can run over all entries in one flat
-  // loop (no per-disk loop exit to mispredict).
+  // row[k] is the i of entry k, so the pass list (below) is selected in one flat loop.
   std::vector<std::int32_t> start, row, nbr;
   std::vector<double> hist;
   // Disk-bump table (CSR by disk).

@@ -258,9 +258,7 @@ double pair_pass(const ContactParams& p, double mu, double dt, const PackedDisk*
         if (on & (1 << l)) rec(PairRecord{row[k + l], nbr[k + l], o_nx[l], o_ny[l], o_d[l], o_fn[l], o_ft[l]});
     }
   }
-  alignas(32) double m4[4];
-  _mm256_store_pd(m4, vmaxd.v);
-  for (double v : m4) maxd = vmax(maxd, v);
+  maxd = hmax(vmaxd);
 #endif
   for (; k < ne; ++k) {
     const double d = pair_detail::one_pair<NL, TL>(p, mu, dt, P, F, row[k], nbr[k], kHist ? hist + k : nullptr, rec);

@@ -47,6 +47,12 @@ inline V4 vabs(V4 a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v); }
 inline V4 vsqrt(V4 a) { return _mm256_sqrt_pd(a.v); }
 inline V4 select(M4 m, V4 a, V4 b) { return _mm256_blendv_pd(b.v, a.v, m.m); }
 inline V4 masked(M4 m, V4 a) { return _mm256_and_pd(m.m, a.v); }
+// The largest of the four lanes.
+inline double hmax(V4 a) {
+  alignas(32) double l[4];
+  _mm256_store_pd(l, a.v);
+  return vmax(vmax(l[0], l[1]), vmax(l[2], l[3]));
+}
 #endif
 
 }  // namespace shearcell

@@ -1,6 +1,7 @@
 // Everything a time step reads and writes: disks, rings and their bumps, the neighbour
 // table, and the clock. Built by a scene (scene.hpp), advanced by the stepper (stepper.hpp).
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,15 @@ struct Recorder {
     rows.clear();
     torque_inner = torque_outer = elastic_energy = max_overlap = 0;
     n_contacts = 0;
+  }
+  // One touching contact: its elastic energy (k_n delta^2 / 2), the overlap, the count,
+  // and its row when contacts are written.
+  void add(std::int32_t i, std::int32_t j, PartnerKind kind, double nx, double ny, double fn, double ft,
+           double delta, double k_n) {
+    elastic_energy += 0.5 * k_n * delta * delta;
+    max_overlap = std::max(max_overlap, delta);
+    ++n_contacts;
+    if (want_contacts) rows.push_back({i, j, kind, float(nx), float(ny), float(fn), float(ft)});
   }
 };
 
