@@ -21,22 +21,22 @@ add_custom_target(git_revision
   BYPRODUCTS ${VERSION_CPP})
 
 add_library(shearcell_core STATIC
-  kernel/src/config.cpp
-  kernel/src/json_reader.cpp
-  kernel/src/derived.cpp
-  kernel/src/walls.cpp
-  kernel/src/neighbor.cpp
-  kernel/src/scene.cpp
-  kernel/src/stepper.cpp
-  kernel/src/simulation.cpp
-  kernel/src/h5md_writer.cpp
-  kernel/src/bench.cpp
+  kernel/src/io/config.cpp
+  kernel/src/io/json_reader.cpp
+  kernel/src/model/derived.cpp
+  kernel/src/model/walls.cpp
+  kernel/src/numerics/neighbor.cpp
+  kernel/src/run/scene.cpp
+  kernel/src/run/stepper.cpp
+  kernel/src/run/simulation.cpp
+  kernel/src/io/h5md_writer.cpp
+  kernel/src/run/bench.cpp
   ${VERSION_CPP})
 add_dependencies(shearcell_core git_revision)
 target_include_directories(shearcell_core PUBLIC kernel/src ${HDF5_INCLUDE_DIRS})
 target_link_libraries(shearcell_core PUBLIC ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json Eigen3::Eigen)
 
-add_executable(shearcell kernel/src/main.cpp)
+add_executable(shearcell kernel/src/run/main.cpp)
 target_link_libraries(shearcell PRIVATE shearcell_core)
 
 option(SHEARCELL_TESTS "Build the kernel's unit tests" ON)

@@ -29,7 +29,7 @@ def config(omega_in=0.1, omega_out=0.0, mu_bottom=2e-5):
     }
 
 
-# as the kernel writes it (kernel/src/config.cpp): pairs named after the species
+# as the kernel writes it (kernel/src/io/config.cpp): pairs named after the species
 DERIVED = {"pairs": {"small-small": {"t_c": 2.45e-3, "e_n": 0.28, "t_c_exact": 2.31e-3, "e_n_exact": 0.48},
                      "small-large": {"t_c": 2.6e-3, "e_n": 0.30},
                      "small-wall": {"t_c": 3.4e-3, "e_n": 0.4}},

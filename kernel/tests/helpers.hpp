@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "config.hpp"
-#include "simulation.hpp"
+#include "io/config.hpp"
+#include "run/simulation.hpp"
 
 namespace shearcell::testing {
 

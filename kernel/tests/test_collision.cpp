@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "derived.hpp"
+#include "model/derived.hpp"
 #include "helpers.hpp"
 
 using namespace shearcell;

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sys/wait.h>
 
-#include "config.hpp"
+#include "io/config.hpp"
 
 using namespace shearcell;
 using nlohmann::json;

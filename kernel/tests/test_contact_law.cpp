@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "contact_law.hpp"
+#include "model/contact_law.hpp"
 
 using namespace shearcell;
 

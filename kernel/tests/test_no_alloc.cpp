@@ -7,7 +7,7 @@
 #include <new>
 #include <vector>
 
-#include "simulation.hpp"
+#include "run/simulation.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "pair_pass.hpp"
+#include "numerics/pair_pass.hpp"
 
 using namespace shearcell;
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "simulation.hpp"
+#include "run/simulation.hpp"
 
 using namespace shearcell;
 namespace fs = std::filesystem;

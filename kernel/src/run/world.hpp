@@ -5,11 +5,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "config.hpp"
-#include "neighbor.hpp"
-#include "pair_pass.hpp"
-#include "state.hpp"
-#include "walls.hpp"
+#include "io/config.hpp"
+#include "numerics/neighbor.hpp"
+#include "numerics/pair_pass.hpp"
+#include "model/state.hpp"
+#include "model/walls.hpp"
 
 namespace shearcell {
 

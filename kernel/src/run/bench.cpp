@@ -1,11 +1,11 @@
-#include "bench.hpp"
+#include "run/bench.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 
-#include "simulation.hpp"
+#include "run/simulation.hpp"
 
 namespace shearcell {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <vector>
 
-#include "world.hpp"
+#include "run/world.hpp"
 
 namespace shearcell {
 

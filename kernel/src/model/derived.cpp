@@ -1,4 +1,4 @@
-#include "derived.hpp"
+#include "model/derived.hpp"
 
 #include <cmath>
 

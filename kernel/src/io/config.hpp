@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "contact_law.hpp"
+#include "model/contact_law.hpp"
 
 namespace shearcell {
 

@@ -2,7 +2,7 @@
 // formulas for the free damped oscillator, and the exact values for the normal law in use
 // (a contact ends when the overlap closes, and the law never attracts).
 #pragma once
-#include "contact_law.hpp"
+#include "model/contact_law.hpp"
 
 namespace shearcell {
 

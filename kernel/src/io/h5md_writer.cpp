@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "output.hpp"
+#include "io/output.hpp"
 
 namespace shearcell {
 

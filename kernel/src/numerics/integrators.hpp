@@ -15,7 +15,7 @@
 #include <cmath>
 #include <vector>
 
-#include "world.hpp"
+#include "run/world.hpp"
 
 namespace shearcell {
 

@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "state.hpp"
-#include "walls.hpp"
+#include "model/state.hpp"
+#include "model/walls.hpp"
 
 namespace shearcell {
 

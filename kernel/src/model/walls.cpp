@@ -1,4 +1,4 @@
-#include "walls.hpp"
+#include "model/walls.hpp"
 
 #include <cmath>
 

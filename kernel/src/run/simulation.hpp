@@ -4,10 +4,10 @@
 #include <memory>
 #include <string>
 
-#include "output.hpp"
-#include "scene.hpp"
-#include "stepper.hpp"
-#include "world.hpp"
+#include "io/output.hpp"
+#include "run/scene.hpp"
+#include "run/stepper.hpp"
+#include "run/world.hpp"
 
 namespace shearcell {
 

@@ -1,10 +1,10 @@
-#include "stepper.hpp"
+#include "run/stepper.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "forces.hpp"
-#include "integrators.hpp"
+#include "model/forces.hpp"
+#include "numerics/integrators.hpp"
 
 namespace shearcell {
 

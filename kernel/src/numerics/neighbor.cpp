@@ -1,4 +1,4 @@
-#include "neighbor.hpp"
+#include "numerics/neighbor.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "world.hpp"
+#include "run/world.hpp"
 
 namespace shearcell {
 

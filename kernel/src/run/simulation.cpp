@@ -1,4 +1,4 @@
-#include "simulation.hpp"
+#include "run/simulation.hpp"
 
 #include <chrono>
 #include <csignal>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "binary_io.hpp"
+#include "io/binary_io.hpp"
 
 namespace shearcell {
 

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "contact_law.hpp"
-#include "pair_pass.hpp"
-#include "world.hpp"
+#include "model/contact_law.hpp"
+#include "numerics/pair_pass.hpp"
+#include "run/world.hpp"
 
 namespace shearcell {
 

@@ -1,4 +1,4 @@
-#include "scene.hpp"
+#include "run/scene.hpp"
 
 #include <algorithm>
 #include <cstdint>

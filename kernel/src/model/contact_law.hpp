@@ -17,7 +17,7 @@
 // T is double (one contact) or V4 (four contacts, simd4.hpp); the code is branch-free so
 // that both evaluate the same operations in the same order.
 #pragma once
-#include "simd4.hpp"
+#include "numerics/simd4.hpp"
 
 namespace shearcell {
 

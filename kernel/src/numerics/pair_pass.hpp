@@ -23,8 +23,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "contact_law.hpp"
-#include "state.hpp"
+#include "model/contact_law.hpp"
+#include "model/state.hpp"
 
 namespace shearcell {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "bench.hpp"
-#include "simulation.hpp"
+#include "run/bench.hpp"
+#include "run/simulation.hpp"
 
 using namespace shearcell;
 

@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "scene.hpp"
-#include "world.hpp"
+#include "run/scene.hpp"
+#include "run/world.hpp"
 
 namespace shearcell {
 

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "config.hpp"
+#include "io/config.hpp"
 
 namespace shearcell {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <vector>
 
-#include "config.hpp"
+#include "io/config.hpp"
 
 namespace shearcell {
 

@@ -1,11 +1,11 @@
-#include "config.hpp"
+#include "io/config.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "derived.hpp"
-#include "json_reader.hpp"
+#include "model/derived.hpp"
+#include "io/json_reader.hpp"
 
 namespace shearcell {
 
