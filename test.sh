@@ -4,6 +4,6 @@
 # smoke workflow end to end).
 set -euo pipefail
 cd "$(dirname "$0")"
-./install.sh
+./install.sh --tests
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 /usr/bin/python3 -m pytest -q tests
