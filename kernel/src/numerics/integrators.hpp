@@ -8,8 +8,10 @@
 //    dashpot lags half a step: e_n = 0.3 at t_c/dt = 60 came out 1.1% high, 4% off in t_c
 //    at e_n = 0.01.
 //  Euler: symplectic Euler, v += dt a(x, v); x += dt v (first order in the velocities).
-//  Gear: 5-value Gear predictor-corrector for second-order equations, corrector constants
-//    for velocity-dependent forces (3/16, 251/360, 1, 11/18, 1/6).
+//  Gear: 5-value Gear predictor-corrector for second-order equations (x, v, a and two
+//    higher derivatives), with Gear's 5-value corrector constants for velocity-dependent
+//    forces (19/90, 3/4, 1, 1/2, 1/12); 19/120 in place of 19/90 is the set for forces of
+//    the positions alone. (3/16, 251/360, 1, 11/18, 1/6, 1/60) belong to the 6-value scheme.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -174,8 +176,8 @@ struct GearIntegrator {
   void post(World& w) {
     Disks& d = w.d;
     const double h = w.dt, s = h * h / 2;
-    const double k0 = 3.0 / 16 * s, k1 = 251.0 / 360 * s / h, k3 = 11.0 / 18 * s * 6 / (h * h * h),
-                 k4 = 1.0 / 6 * s * 24 / (h * h * h * h);
+    const double k0 = 19.0 / 90 * s, k1 = 3.0 / 4 * s / h, k3 = 1.0 / 2 * s * 6 / (h * h * h),
+                 k4 = 1.0 / 12 * s * 24 / (h * h * h * h);
     auto fix = [&](double& q0, double& q1, double& a, double& b, double& c, double anew, bool pos) {
       const double e = anew - a;
       if (pos) q0 += k0 * e;
