@@ -11,7 +11,8 @@ add_executable(shearcell_tests
   test_no_alloc.cpp
   test_pair_pass.cpp
   test_near_list.cpp
-  test_accuracy.cpp)
+  test_accuracy.cpp
+  test_subnormal.cpp)
 target_link_libraries(shearcell_tests PRIVATE shearcell_core GTest::gtest_main)
 target_compile_definitions(shearcell_tests PRIVATE SHEARCELL_BIN="$<TARGET_FILE:shearcell>")
 add_dependencies(shearcell_tests shearcell)

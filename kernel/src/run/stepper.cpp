@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "model/forces.hpp"
+#include "numerics/flush_subnormals.hpp"
 #include "numerics/integrators.hpp"
 
 namespace shearcell {
@@ -45,10 +46,13 @@ namespace {
   throw UnstableError(m.str());
 }
 
+// Every entry point that advances the state runs with flush-to-zero and
+// denormals-are-zero (numerics/flush_subnormals.hpp: a packing at rest).
 template <class Integ, NormalLaw NL, TangentialLaw TL, bool BF>
 class StepperImpl final : public Stepper {
  public:
   void init(World& w, const Schedule& s) override {
+    const FlushSubnormals ftz;
     set_rings(w, s, w.t);
     w.search.build(w.d, w.b, w.inner, w.outer, w.table);
     copy_velocities(w.d);
@@ -57,6 +61,7 @@ class StepperImpl final : public Stepper {
   }
 
   void steps(World& w, const Schedule& s, long n) override {
+    const FlushSubnormals ftz;
     for (long k = 0; k < n; ++k) {
       advance_forces<false>(w, s, nullptr);
       integ_.advance(w);
@@ -66,9 +71,11 @@ class StepperImpl final : public Stepper {
   }
 
   void begin_recorded(World& w, const Schedule& s, Recorder& rec) override {
+    const FlushSubnormals ftz;
     advance_forces<true>(w, s, &rec);
   }
   void finish_recorded(World& w) override {
+    const FlushSubnormals ftz;
     integ_.advance(w);
     tick(w);
   }
