@@ -25,8 +25,12 @@ def main(argv=None) -> int:
     p.add_argument("--out", default="results/checks.json")
     p.add_argument("--md", default="results/checks.md")
     p.add_argument("--strict", action="store_true", help="exit 1 if any claim FAILs")
+    p.add_argument("--n-sigma", type=float, default=None,
+                   help="override claims.yaml defaults.n_sigma (k of the intervals x ± k SE)")
     a = p.parse_args(argv)
     doc = claims.load(a.claims)
+    if a.n_sigma is not None:
+        doc["defaults"]["n_sigma"] = a.n_sigma
     res = Results(a.results)
     records = checker.run(doc, res)
     meta = {"results": a.results, "source": source_revision(res),
@@ -34,8 +38,7 @@ def main(argv=None) -> int:
     report.write_json(a.out, records, meta)
     report.write_markdown(a.md, records, meta)
     s = report.summary(records)
-    print(f"paper_checks: {s['PASS']} PASS, {s['FAIL']} FAIL, {s['NOT COMPUTABLE']} NOT COMPUTABLE "
-          f"-> {a.out}, {a.md}", file=sys.stderr)
+    print(f"paper_checks: {report.summary_line(s)} -> {a.out}, {a.md}", file=sys.stderr)
     return 1 if a.strict and s[FAIL] else 0
 
 

@@ -11,9 +11,14 @@
 defaults:
   n_sigma: 2
   n_sigma_reason: >-
-    Our statistical error widens each tolerance by 2 standard errors (block averages of
-    snapshots): a correct claim then fails by chance about 5% of the time, not the 32% that one
-    standard error would give. Relations on quantities without an error estimate ignore it.
+    Each measured number x with standard error σ (the spread between seeds combined with the
+    time blocks of each run; one seed: time blocks only) stands for the interval x ± 2σ. A
+    claim PASSES when it holds over the whole interval, FAILS when it holds nowhere in it, and
+    is INCONCLUSIVE when the interval straddles its bound (paper_checks/README.md). With a
+    normal error of known size, a claim whose true value sits on the far side of its bound is then called
+    PASS (or FAIL) wrongly at most 2.3% of the time; one σ would allow 16%. The interval never
+    widens a tolerance: it decides only whether the data can tell. Relations on quantities
+    without an error estimate judge the central value.
 
 claims:
 
@@ -95,7 +100,7 @@ claims:
     paper: "Note that v_t < 1 close to the inner wall, indicating that an essential portion of the particles at the shear wall are sliding."
     quantity: {name: vt_max_near_wall, args: {src: {study: base}, r_max: 1.0}}
     relation: {type: at_most, bound: 1.0, strict: true}
-    tolerance_reason: "v_t = 1 is the wall's own speed; the paper states only '< 1', so the bound is 1 (plus 2 σ)."
+    tolerance_reason: "v_t = 1 is the wall's own speed; the paper states only '< 1', so the bound is 1."
 
   - id: reference_shear_zone_exponential
     claim: 3
@@ -113,8 +118,11 @@ claims:
     figure: 9b
     paper: "A strong decay of v_t from the inner ring outwards"
     quantity: {name: vt_log_fit, args: {src: {study: reference}, r_range: [0.5, 4.0], what: slope}}
-    relation: {type: at_most, bound: 0.0, strict: true, n_sigma: 0}
-    tolerance_reason: "The sign of the fitted log-slope; n_sigma 0 because the claim is the sign itself (a slope within 2 σ of 0 is no decay)."
+    relation: {type: at_most, bound: 0.0, strict: true}
+    tolerance_reason: >-
+      The sign of the fitted log-slope. (Until the three-valued verdicts this claim used
+      n_sigma 0, so that an error could not widen the bound into a pass; the interval now
+      decides a slope within 2 σ of 0 as INCONCLUSIVE, so the default applies.)
 
   - id: reference_far_field_noise
     claim: 3
@@ -124,7 +132,7 @@ claims:
     relation: {type: at_most, bound: 1.0e-4}
     tolerance_reason: >-
       The upper end of the far-field level the digest reads off Figs. 5, 8, 9b (the OCR gives no
-      number); median |v_t| over r ∈ [10, 18], plus 2 standard errors of that median.
+      number); median |v_t| over r ∈ [10, 18], with the standard error of that median.
     note: "The 10⁻⁴ … 10⁻⁵ is read from the plots' log axes in DIGEST §5.3, not stated in the text."
 
   # ---- 4. Friction coefficient μ ------------------------------------------------------------
@@ -137,7 +145,8 @@ claims:
     tolerance_reason: >-
       The paper gives r = 6 with no error. The profiles meet at a shallow angle and are sampled
       every ~0.4 d, so where two noisy curves cross is uncertain by a layer or two: ±2 d. Only
-      points where the two differ by more than 2 σ take part (noise crossings are ignored).
+      points where the two differ by more than 2 σ are sure of their sign; the others may be
+      noise and count either way (relations.crossing).
 
   - id: mu_shear_zone_order
     claim: 4
@@ -181,17 +190,18 @@ claims:
     paper: "The data for e_n = 0.2 and e_n = 0.8 are almost indistinguishable"
     quantity: {name: vt_study_spread, args: {study: e_n, r_range: [0.0, 4.0], values: [0.2, 0.8]}}
     relation: {type: at_most, bound: 0.05}
-    tolerance_reason: "'Almost indistinguishable' on a linear plot: band means within 5% of each other (plus 2 σ)."
+    tolerance_reason: "'Almost indistinguishable' on a linear plot: band means within 5% of each other."
 
   - id: e_n_06_higher
     claim: 5
     figure: "6"
     paper: "… whereas the results for e_n = 0.6 show slightly larger tangential velocities"
     quantity: {name: vt_difference, args: {a: {study: e_n, select: {e_n: 0.6}}, b: [{study: e_n, select: {e_n: 0.2}}, {study: e_n, select: {e_n: 0.8}}], r_range: [0.0, 4.0]}}
-    relation: {type: at_least, bound: 0.0, strict: true, n_sigma: 0}
+    relation: {type: at_least, bound: 0.0, strict: true}
     tolerance_reason: >-
       A sign with no size ('slightly'): v_t(0.6) minus the larger of v_t(0.2), v_t(0.8) in the
-      shear zone must be positive; n_sigma 0, as widening by the error would pass an equal profile.
+      shear zone must be positive. (n_sigma was 0 while an error widened the bound; an equal
+      profile is now INCONCLUSIVE, not PASS, so the default applies.)
 
   # ---- 6. Tangential springs α --------------------------------------------------------------
   - id: alpha_shear_zone_unchanged
@@ -332,8 +342,8 @@ claims:
     figure: "15"
     paper: "Increasing the density by a certain amount (φ = 0.824) increases the velocities in the inner regions"
     quantity: {name: vt_difference, args: {a: {study: phi, select: {phi: 0.824}}, b: {study: phi, select: {phi: 0.811}}, r_range: [0.0, 4.0]}}
-    relation: {type: at_least, bound: 0.0, strict: true, n_sigma: 0}
-    tolerance_reason: "A sign with no size: v_t(0.824) − v_t(0.811) in the shear zone must be positive; n_sigma 0 as for e_n_06_higher."
+    relation: {type: at_least, bound: 0.0, strict: true}
+    tolerance_reason: "As e_n_06_higher: v_t(0.824) − v_t(0.811) in the shear zone must be positive."
     note: "φ is the paper's number (docs/config.md phi_definition = paper: geometric φ = 0.9911 φ); the paper does not say how it counted."
 
   - id: phi_0834_blocked
@@ -511,7 +521,7 @@ claims:
     paper: "The distribution shows a distinct tail for high forces that can be fitted by an exponential function with an exponent between −0.6 f/<f> and −1.05 f/<f>."
     quantity: {name: force_tail_fit, args: {study: reference, x_min: 1.5}}
     relation: {type: within, lo: 0.6, hi: 1.05}
-    tolerance_reason: "The paper's two guide lines exp(−0.6x) and exp(−1.05x) bracket its tail: the range is the claim, widened by 2 fit errors. Fitted from f/<f> = 1.5 on, past the maximum of p."
+    tolerance_reason: "The paper's two guide lines exp(−0.6x) and exp(−1.05x) bracket its tail: the range is the claim, the interval ± 2 fit errors. Fitted from f/<f> = 1.5 on, past the maximum of p."
 
   - id: force_tail_exponent_reduction
     claim: 14

@@ -8,7 +8,9 @@ import numpy as np
 
 PASS = "PASS"
 FAIL = "FAIL"
+INCONCLUSIVE = "INCONCLUSIVE"     # the interval straddles the bound (paper_checks/README.md)
 NOT_COMPUTABLE = "NOT COMPUTABLE"
+VERDICTS = (PASS, FAIL, INCONCLUSIVE, NOT_COMPUTABLE)
 
 
 class NotComputable(Exception):
@@ -20,6 +22,9 @@ class Scalar:
     value: float
     err: float = 0.0
     details: dict[str, Any] = field(default_factory=dict)
+    # err is the half-width of a grid bracket (a resolution), not a standard error: more seeds
+    # do not narrow it, and claims using it set their own n_sigma (1)
+    resolution: bool = False
 
 
 @dataclass
@@ -54,10 +59,14 @@ class Series:
 
 @dataclass
 class Judgement:
-    passed: bool
+    verdict: str       # PASS, FAIL or INCONCLUSIVE (paper_checks/intervals.py)
     ours: str          # our number as the report shows it, with its error
     expected: str      # the paper's value or relation, with the tolerance
     detail: str = ""
+
+    @property
+    def passed(self) -> bool:
+        return self.verdict == PASS
 
 
 @dataclass
@@ -69,6 +78,10 @@ class Outcome:
     value: Any = None
     err: Any = None
     details: dict[str, Any] = field(default_factory=dict)
+    seeds: Any = None              # [fewest, most] seeds behind the study points it read; None: not statistical
+    seeds_to_decide: Any = None    # INCONCLUSIVE: seeds per point that would decide it (None: not by seeds)
+    projected: Any = None          # INCONCLUSIVE: the verdict those seeds would give if central values hold
+    error_source: str = ""         # what the standard errors contain
 
 
 def finite(a) -> np.ndarray:

@@ -4,15 +4,28 @@ from __future__ import annotations
 import json
 from collections import Counter
 
-from .model import FAIL, NOT_COMPUTABLE, PASS
+from .model import FAIL, INCONCLUSIVE, NOT_COMPUTABLE, PASS, VERDICTS
 
-SCHEMA_ID = "shearcell-paper-checks/1"
+SCHEMA_ID = "shearcell-paper-checks/2"
 
 
 def summary(records) -> dict:
     c = Counter(r["verdict"] for r in records)
-    return {PASS: c.get(PASS, 0), FAIL: c.get(FAIL, 0), NOT_COMPUTABLE: c.get(NOT_COMPUTABLE, 0),
-            "total": len(records)}
+    return {**{v: c.get(v, 0) for v in VERDICTS}, "total": len(records)}
+
+
+def seeds_cell(r) -> str:
+    """The seeds behind a verdict ('4', '2–4' when its study points differ; '—' when nothing
+    statistical was read) and, for INCONCLUSIVE, the seeds that would decide it."""
+    s = r.get("seeds")
+    if not s:
+        text = "—"
+    else:
+        text = f"{s[0]}" if s[0] == s[1] else f"{s[0]}–{s[1]}"
+    if r["verdict"] == INCONCLUSIVE:
+        need = r.get("seeds_to_decide")
+        text += f" (≈{need} → {r.get('projected')})" if need else " (not by seeds)"
+    return text
 
 
 def write_json(path, records, meta):
@@ -26,20 +39,32 @@ def _cell(text) -> str:
     return " ".join(str(text or "").split()).replace("|", "\\|")
 
 
+def summary_line(s) -> str:
+    return (f"{s[PASS]} PASS, {s[FAIL]} FAIL, {s[INCONCLUSIVE]} INCONCLUSIVE, "
+            f"{s[NOT_COMPUTABLE]} NOT COMPUTABLE of {s['total']} checks.")
+
+
 def write_markdown(path, records, meta):
     s = summary(records)
+    k = meta.get("n_sigma")
     lines = [
         "# Paper checks: Schöllmann, PRE 59, 889 (1999)",
         "",
         f"Results: `{meta.get('results')}`; source revision: `{meta.get('source', 'unknown')}`.",
-        f"{s[PASS]} PASS, {s[FAIL]} FAIL, {s[NOT_COMPUTABLE]} NOT COMPUTABLE of {s['total']} checks.",
+        summary_line(s),
         "",
-        "Claim numbers refer to shared/paper/DIGEST.md §5. Errors are standard errors from block",
-        "averages where the reduction provides them; a claim is judged against its tolerance",
-        f"widened by {meta.get('n_sigma')} such errors. Tolerances and their reasons: paper_checks/claims.yaml.",
+        "Claim numbers refer to shared/paper/DIGEST.md §5. `ours ± error` is the value with its",
+        "standard error: the spread between seeds combined with the time blocks of each run",
+        "(docs/statistics.md); one seed: time blocks only. Each number stands for the interval",
+        f"value ± {k} standard errors (claims.yaml `n_sigma`, unless a claim sets its own). PASS: the claim",
+        "holds over the whole interval; FAIL: nowhere in it; INCONCLUSIVE: the interval straddles the",
+        "bound. `seeds`: seeds per study point behind the verdict (— : nothing statistical was read);",
+        "for INCONCLUSIVE, in brackets, about how many seeds would decide it and how, if the central",
+        "values hold and the errors fall as 1/√seeds (paper_checks/README.md). Tolerances and their",
+        "reasons: paper_checks/claims.yaml.",
         "",
-        "| id | claim | figure | paper | ours ± error | expected (tolerance) | verdict | reason / detail |",
-        "|---|---|---|---|---|---|---|---|",
+        "| id | claim | figure | paper | ours ± error | expected (tolerance) | verdict | seeds | reason / detail |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in records:
         detail = r["reason"]
@@ -47,6 +72,7 @@ def write_markdown(path, records, meta):
             detail = f"{detail} — note: {r['note']}" if detail else f"note: {r['note']}"
         lines.append("| " + " | ".join(_cell(v) for v in (
             r["id"], r["claim"], r["figure"], r["paper"], r["ours"] or "—", r["expected"] or "—",
-            f"**{r['verdict']}**", detail)) + " |")
+            f"**{r['verdict']}**", seeds_cell(r) if r["verdict"] != NOT_COMPUTABLE else "—",
+            detail)) + " |")
     with open(path, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")

@@ -27,13 +27,13 @@ def paper_like(tmp_path_factory):
 
 def test_writes_both_files(paper_like):
     by_id, doc, md = paper_like
-    assert doc["schema"] == "shearcell-paper-checks/1"
+    assert doc["schema"] == "shearcell-paper-checks/2"
     assert doc["summary"]["total"] == len(by_id)
     assert md.startswith("# Paper checks")
     for cid in by_id:
         assert f"| {cid} |" in md
     for c in by_id.values():
-        assert c["verdict"] in {"PASS", "FAIL", "NOT COMPUTABLE"}
+        assert c["verdict"] in {"PASS", "FAIL", "INCONCLUSIVE", "NOT COMPUTABLE"}
 
 
 def test_paper_like_world_passes_what_it_was_built_to_pass(paper_like):

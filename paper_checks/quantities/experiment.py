@@ -45,6 +45,7 @@ def shear_transition_phi(res, study="phi", at=1.0, threshold=0.1, reference=0.81
     below = [p for p in phis if p <= reference]
     for lo, hi in zip(below[::-1][1:], below[::-1]):
         if shears[hi] and not shears[lo]:
-            return Scalar(0.5 * (lo + hi), 0.5 * (hi - lo), {"shears": {str(k): v for k, v in shears.items()}})
+            return Scalar(0.5 * (lo + hi), 0.5 * (hi - lo), {"shears": {str(k): v for k, v in shears.items()}},
+                          resolution=True)
     raise NotComputable(f"no run below phi = {reference} that stops shearing: "
                         f"{ {str(k): v for k, v in shears.items()} }")

@@ -50,7 +50,7 @@ def phi_period(res, study, r_range, from_outer=False, periods=(0.4, 2.5, 0.01), 
     details = {"period": p, "variance_explained": gain, "band": [lo, hi]}
     if what == "strength":
         return Scalar(gain, 0.0, details)
-    return Scalar(p, periods[2], details)
+    return Scalar(p, periods[2], details, resolution=True)   # the trial grid's step
 
 
 @quantity("phi_band_difference")
