@@ -1,17 +1,24 @@
 """Plotting helpers shared by the figure scripts: CLI, study access, axes, saving.
 
 Each figNN_<slug>.py reads study NetCDF files only and writes <out>.pdf and <out>.png; its
-module docstring's first line is the caption the results page shows.
+module docstring's first line is the caption the results page shows. The files are read through
+shearcell_analysis.contract, the one reader of docs/data-format.md.
 """
 import argparse
 import json
+import os
+import sys
+from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import xarray as xr  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from shearcell_analysis import contract  # noqa: E402
+from shearcell_analysis.contract import config_of, walls_of  # noqa: E402,F401 (used by the scripts)
 
 R_LABEL = r"$r = (r' - R_{\rm in}) / d_{\rm small}$"
 
@@ -26,13 +33,17 @@ def parse(description):
     studies = {}
     for item in a.study:
         name, path = item.split("=", 1)
-        studies[name] = xr.open_dataset(path, engine="h5netcdf").load()
+        studies[name] = contract.open_dataset(path)
     return studies, json.loads(a.options), a.out
 
 
 def save(fig, stem):
-    fig.savefig(f"{stem}.pdf")
-    fig.savefig(f"{stem}.png", dpi=150)
+    """STEM.pdf and STEM.png, each written under a temporary name and renamed, so that a killed
+    job never leaves a figure that looks complete."""
+    for ext, kw in (("pdf", {}), ("png", {"dpi": 150})):
+        tmp = f"{stem}.partial.{ext}"
+        fig.savefig(tmp, **kw)
+        os.replace(tmp, f"{stem}.{ext}")
     plt.close(fig)
 
 
@@ -42,21 +53,9 @@ def label(da, fallback=""):
     return name if units in ("1", "") else f"{name} ({units})"
 
 
-def config_of(ds):
-    """The resolved kernel config of a study file (single run) or of its first run."""
-    if "config" in ds.attrs:
-        return json.loads(ds.attrs["config"])
-    return json.loads(str(ds["config"].values.flat[0]))
-
-
-def walls_of(ds):
-    return json.loads(ds.attrs["walls"]) if "walls" in ds.attrs else config_of(ds)["walls"]
-
-
 def param_dim(ds):
-    """The parameter dim of a multi-run study (None for a single run)."""
-    name = ds.attrs.get("study")
-    return name if name in ds.dims else None
+    """The parameter dim of a multi-run study (None for a single run), as the file states it."""
+    return contract.parameter_dim(ds)
 
 
 # Below this a normalised velocity means "at rest" (bottom friction stops disks exactly, leaving

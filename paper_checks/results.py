@@ -1,11 +1,13 @@
-"""Read-only access to results/: the study and reduced NetCDF files of docs/data-format.md.
-
-Everything the checks know about the file layout lives here, so that a change of the contract is
-one edit. A missing file, variable or parameter value raises NotComputable with the reason.
+"""Read-only access to results/ for the checks: the study and reduced NetCDF files and the
+run files of docs/data-format.md, all read through shearcell_analysis.contract (the one reader
+of the contract). A missing file, variable or parameter value raises NotComputable with the
+reason; a file that breaks the contract raises contract.ContractError (a ValueError, which the
+checker reports as NOT COMPUTABLE with its message).
 """
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -13,11 +15,8 @@ import xarray as xr
 
 from .model import NotComputable
 
-# Study name -> parameter dim (None: single-run study), as docs/data-format.md §3 names them.
-STUDIES = {
-    "base": None, "mu": "mu", "e_n": "e_n", "alpha": "alpha", "mu_bottom": "mu_bottom",
-    "reference": None, "phi": "phi", "outer": None, "reversed": None,
-}
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from shearcell_analysis import contract  # noqa: E402
 
 
 class Results:
@@ -39,8 +38,15 @@ class Results:
             p = self.root / rel
             if not p.exists():
                 raise NotComputable(f"missing input {p}")
-            self._open[rel] = xr.load_dataset(p, engine="h5netcdf")
+            self._open[rel] = contract.open_dataset(p)
         return self._open[rel]
+
+    def param_dim(self, study) -> str:
+        """The study's parameter dim, as its file states it (NotComputable for a single run)."""
+        dim = contract.parameter_dim(self.study(study), f"{study}.nc")
+        if dim is None:
+            raise NotComputable(f"{study}.nc is a single-run study: no parameter dim")
+        return dim
 
     def var(self, study, name, select=None) -> xr.DataArray:
         """Variable `name` of a study, with the study parameter chosen by `select`."""
@@ -50,21 +56,31 @@ class Results:
         return pick(ds[name], select, f"{study}.nc")
 
     def param_values(self, study) -> np.ndarray:
-        dim = STUDIES.get(study)
-        ds = self.study(study)
-        if dim is None or dim not in ds.dims:
-            raise NotComputable(f"{study}.nc has no parameter dim {dim!r}")
-        return np.asarray(ds[dim].values, float)
+        return np.asarray(self.study(study)[self.param_dim(study)].values, float)
 
     def attrs_json(self, study, key) -> dict:
-        """A JSON global attribute (config, derived) of a study, or of its reduced run."""
+        """A JSON global attribute (config, derived) of a study, or of its reduced run; for
+        `config` of a multi-run study, the first run's resolved config."""
         ds = self.study(study)
         text = ds.attrs.get(key)
         if text is None and "run_id" in ds.attrs:
             text = self.reduced(ds.attrs["run_id"]).attrs.get(key)
+        if text is None and key == "config" and "config" in ds:
+            return contract.config_of(ds, f"{study}.nc")
         if text is None:
             raise NotComputable(f"{study}.nc has no global attribute {key!r}")
         return json.loads(text) if isinstance(text, str) else dict(text)
+
+    def geometry(self, study) -> dict:
+        """The lengths the normalisation uses, from the study's resolved kernel config."""
+        return geometry(self.attrs_json(study, "config"))
+
+    def run_file(self, rel, verify=True):
+        """(t, velocity, config) of a kernel run file under results/ (contract.read_velocities)."""
+        p = self.root / rel
+        if not p.exists():
+            raise NotComputable(f"missing input {p}")
+        return contract.read_velocities(p, verify=verify)
 
 
 def pick(da, select, where) -> xr.DataArray:
@@ -90,19 +106,9 @@ def profile_arrays(da, err=None):
     return x, y, e
 
 
-
-
 def geometry(config) -> dict:
-    """The lengths the normalisation uses, from a resolved kernel config."""
+    """The lengths the normalisation uses, from a resolved kernel config (contract.Geometry)."""
     try:
-        species0 = config["species"][0]
-        walls = config["walls"]
-        return {
-            "d_small": float(species0["diameter"]),
-            "r_in": float(walls["inner"]["radius"]),
-            "r_out": float(walls["outer"]["radius"]),
-            "omega_in": float(walls["inner"].get("omega", 0.0)),
-            "omega_out": float(walls["outer"].get("omega", 0.0)),
-        }
-    except (KeyError, IndexError, TypeError) as e:
-        raise NotComputable(f"resolved config lacks a geometry key: {e}") from e
+        return contract.Geometry.from_config(config).as_dict()
+    except contract.ContractError as e:
+        raise NotComputable(str(e)) from e

@@ -7,18 +7,16 @@ direction" means for a moving disk.
 """
 import numpy as np
 
-from .h5run import CONTACT_KINDS
 
 
 def snapshot_fabric(position, contacts_slice, contacts, partners="all"):
     """Sum of n (x) n per disk for one snapshot: (F_rr, F_rt, F_tt), each [N]."""
     n_disks = position.shape[0]
     i = contacts.i[contacts_slice]
-    kind = contacts.kind[contacts_slice]
     j = contacts.j[contacts_slice]
     n = contacts.normal[contacts_slice]
     out = np.zeros((3, n_disks))
-    disk = kind == CONTACT_KINDS["disk"]
+    disk = contacts.is_kind("disk", contacts_slice)
     own = np.ones_like(disk) if partners == "all" else disk
     # every contact counts for disk i; a disk-disk contact also for its partner j (n -> -n,
     # which leaves n (x) n unchanged)

@@ -4,8 +4,8 @@ import json
 import numpy as np
 import xarray as xr
 
-from . import fabric, forces, packing, profiles, stress
-from .h5run import read_run
+from . import contract, fabric, forces, packing, profiles, stress
+from .contract import read_run
 from .kinematics import SPIN_SIGN_CONVENTION, ReductionError, normalised, polar, select
 from .provenance import git_revision
 
@@ -117,7 +117,7 @@ def _contact_vars(run, s, ds):
 
     # force distribution over the forces window, disk-disk contacts
     gidx = select(run.time, s["forces"], "forces")
-    parts = [c.fn[c.snapshot(k)][c.kind[c.snapshot(k)] == 0] for k in gidx]
+    parts = [c.fn[c.snapshot(k)][c.is_kind("disk", c.snapshot(k))] for k in gidx]
     fn = np.concatenate(parts) if parts else np.zeros(0)
     fn = fn[fn > 0]
     if fn.size:
@@ -217,12 +217,9 @@ def reduce_run(path, settings=None, run_id="", profile=""):
     return ds
 
 
-def write_netcdf(ds, path):
-    """Write atomically: a partial file never looks like a result."""
-    import os
-    tmp = f"{path}.partial"
-    ds.to_netcdf(tmp, engine="h5netcdf")
-    os.replace(tmp, path)
+def write_netcdf(ds, path, command):
+    """Write atomically, compressed, with a CF `history` line naming `command` (contract)."""
+    contract.write_dataset(ds, path, command)
 
 
 __all__ = ["reduce_run", "write_netcdf", "ReductionError", "PAPER_SETTINGS", "polar"]

@@ -1,7 +1,6 @@
 """Per-disk stress tensor sigma = (1/A) sum_c r_c (x) f_c (2-D, N m-1) and force chains."""
 import numpy as np
 
-from .h5run import CONTACT_KINDS
 
 
 def disk_stress(position, radius, contacts, sl):
@@ -12,12 +11,12 @@ def disk_stress(position, radius, contacts, sl):
     force flip sign, so its term is a_j n (x) (-fn n + ft t) too.
     """
     n_disks = position.shape[0]
-    i, kind, j = contacts.i[sl], contacts.kind[sl], contacts.j[sl]
+    i, j = contacts.i[sl], contacts.j[sl]
     n, fn, ft = contacts.normal[sl], contacts.fn[sl], contacts.ft[sl]
     t = np.stack([-n[:, 1], n[:, 0]], axis=1)
     f = -fn[:, None] * n + ft[:, None] * t
     sigma = np.zeros((n_disks, 2, 2))
-    disk = kind == CONTACT_KINDS["disk"]
+    disk = contacts.is_kind("disk", sl)
     for who, use in ((i, np.ones_like(disk)), (j, disk)):
         idx = who[use]
         term = radius[idx, None, None] * n[use][:, :, None] * f[use][:, None, :]
@@ -32,6 +31,6 @@ def normal_stress(sigma):
 
 def chains(position, contacts, sl):
     """Disk-disk contact segments (centre to centre) and their normal forces."""
-    disk = contacts.kind[sl] == CONTACT_KINDS["disk"]
+    disk = contacts.is_kind("disk", sl)
     i, j = contacts.i[sl][disk], contacts.j[sl][disk]
     return position[i], position[j], contacts.fn[sl][disk]

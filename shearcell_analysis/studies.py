@@ -4,6 +4,7 @@ import json
 import numpy as np
 import xarray as xr
 
+from .contract import PARAMETER_DIM_ATTR, open_dataset
 from .provenance import git_revision
 
 # Per-run dims: disks, contacts, data-driven bins differ between the runs of a study, so a
@@ -14,7 +15,7 @@ SHARED_DIMS = {"r", "r_phi", "block", "ring", "angle", "nv", "r_pdf", "obs_time"
 def make_study(paths, description):
     """description: {name, figures, description, parameter (dict or None), values, run_ids}."""
     par = description["parameter"]
-    runs = [xr.open_dataset(p, engine="h5netcdf").load() for p in paths]
+    runs = [open_dataset(p) for p in paths]
     if not par:
         ds = runs[0].copy()
     else:
@@ -39,7 +40,6 @@ def make_study(paths, description):
         "study_description": description["description"],
         "run_ids": json.dumps(description["run_ids"]),
         "source": git_revision(),
+        PARAMETER_DIM_ATTR: par["name"] if par else "",
     })
-    for r in runs:
-        r.close()
     return ds

@@ -1,12 +1,18 @@
 """Synthetic kernel output files that follow docs/data-format.md section 1.
 
 The reduction tests build files with known answers from these helpers, and fake_kernel.py
-uses them to stand in for the kernel when the workflow itself is under test.
+uses them to stand in for the kernel when the workflow itself is under test. Element names,
+partner kinds and the checksum come from shearcell_analysis.contract, as the kernel's do.
 """
 import json
+import sys
+from pathlib import Path
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from shearcell_analysis import contract  # noqa: E402
 
 D_SMALL, D_LARGE = 7.42e-3, 8.99e-3
 
@@ -32,40 +38,42 @@ def _series(group, name, step, time, value, unit):
 
 
 def write_run(path, time, position, velocity, omega, radius, species, config,
-              contacts=None, shear_start=5.0, scene=None):
-    """Write a run file. time [T] is after the start of shear; contacts is a list of T dicts
-    with keys i, kind, j, normal, fn, ft (or None for no /contacts group)."""
+              contacts=None, shear_start=5.0, scene=None, partner_kinds=contract.PARTNER_KINDS):
+    """Write a sealed run file. time [T] is after the start of shear; contacts is a list of T
+    dicts with keys i, kind (index into partner_kinds), j, normal, fn, ft (or None for no
+    /contacts group)."""
     time = np.asarray(time, float)
     abs_time = time + shear_start
     step = np.round(abs_time / 4e-5).astype(np.int64)
     n = len(radius)
     walls = config["walls"]
-    with h5py.File(path, "w") as f:
+    with h5py.File(path, "w", userblock_size=contract.USERBLOCK) as f:
         f.create_group("h5md").attrs["version"] = np.array([1, 1])
         f.create_group("h5md/author").attrs["name"] = "synthetic"
         cr = f.create_group("h5md/creator")
         cr.attrs["name"] = "shearcell"
         cr.attrs["version"] = "synthetic"
-        disks = f.create_group("particles/disks")
+        disks = f.create_group(contract.DISKS)
         box = disks.create_group("box")
         box.attrs["dimension"] = 2
         box.attrs["boundary"] = np.array([b"none", b"none"])
         box["edges"] = np.full(2, 2 * walls["outer"]["radius"])
-        _series(disks, "position", step, abs_time, np.asarray(position, float), "m")
-        _series(disks, "velocity", step, abs_time, np.asarray(velocity, float), "m s-1")
-        _series(disks, "angular_velocity", step, abs_time, np.asarray(omega, float), "s-1")
-        disks["radius"] = np.asarray(radius, float)
-        disks["radius"].attrs["unit"] = "m"
-        disks["species"] = np.asarray(species, np.int32)
-        disks["mass"] = np.where(np.asarray(species) == 0, 3.67e-4, 5.10e-4)
-        disks["mass"].attrs["unit"] = "kg"
-        obs = f.create_group("observables")
+        _series(disks, contract.POSITION, step, abs_time, np.asarray(position, float), "m")
+        _series(disks, contract.VELOCITY, step, abs_time, np.asarray(velocity, float), "m s-1")
+        _series(disks, contract.ANGULAR_VELOCITY, step, abs_time, np.asarray(omega, float), "s-1")
+        disks[contract.RADIUS] = np.asarray(radius, float)
+        disks[contract.RADIUS].attrs["unit"] = "m"
+        disks[contract.SPECIES] = np.asarray(species, np.int32)
+        disks[contract.MASS] = np.where(np.asarray(species) == 0, 3.67e-4, 5.10e-4)
+        disks[contract.MASS].attrs["unit"] = "kg"
+        obs = f.create_group(contract.OBSERVABLES)
         ot = np.arange(0, abs_time[-1] + 1e-9, 0.5)
         for name, unit in (("kinetic_energy_translational", "J"), ("torque_inner_ring", "N m"),
                            ("n_contacts", "1"), ("inner_ring_angle", "rad")):
             _series(obs, name, np.round(ot / 4e-5), ot, np.zeros_like(ot), unit)
         if contacts is not None:
-            c = f.create_group("contacts")
+            c = f.create_group(contract.CONTACTS)
+            c.attrs[contract.PARTNER_KINDS_ATTR] = list(partner_kinds)
             c["step"], c["time"] = step, abs_time
             counts = [len(k["fn"]) for k in contacts]
             c["offset"] = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
@@ -86,12 +94,13 @@ def write_run(path, time, position, velocity, omega, radius, species, config,
         p1 = position[0] if scene is None else scene[1]
         sc["initial_position"] = np.asarray(p0, float) * 1.2
         sc["compressed_position"] = np.asarray(p1, float)
-        ph = sc.create_group("phases")
+        ph = f.create_group(contract.PHASES)
         ph.attrs["compression_start"], ph.attrs["compression_end"] = 0.0, shear_start - 1.0
-        ph.attrs["relaxation_end"] = shear_start
-        p = f.create_group("parameters")
+        ph.attrs[contract.SHEAR_START] = shear_start
+        p = f.create_group(contract.PARAMETERS)
         p.attrs["config"] = json.dumps(config)
         p.attrs["derived"] = json.dumps({"t_c": {"0-0": 2.45e-3}, "e_n": {"0-0": 0.28}})
+    contract.seal_result(path)
 
 
 def ring_packing(r_in, r_out, d_small=D_SMALL, d_large=D_LARGE, large_every=7):
@@ -126,7 +135,7 @@ def contacts_of(position, radius, r_in, r_out, rng, tol=0.6):
     i = np.concatenate([i, inner])
     j = np.concatenate([j, np.zeros(inner.size, int)])
     n = np.concatenate([n, -er])
-    kind = np.concatenate([kind, np.ones(inner.size, np.int8)])
+    kind = np.concatenate([kind, np.full(inner.size, contract.PARTNER_KINDS.index("inner_wall"), np.int8)])
     fn = rng.exponential(0.01, i.size)
     ft = 0.2 * fn * rng.uniform(-1, 1, i.size)
     return {"i": i, "kind": kind, "j": j, "normal": n, "fn": fn, "ft": ft}

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from paper_checks import synthetic
+import synthetic_results as synthetic
 
 REPO = Path(__file__).resolve().parent.parent
 

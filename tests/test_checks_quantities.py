@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from paper_checks import synthetic
+import synthetic_results as synthetic
 from paper_checks.model import NotComputable
 from paper_checks.quantities import QUANTITIES
 from paper_checks.quantities.packing import dominant_period
@@ -21,8 +21,8 @@ def q(name, res, **args):
 
 
 def test_stopping_time_is_v0_over_mu_g(tmp_path):
-    path = synthetic.write_stop_run(tmp_path / "run.h5", v0=0.01, mu=2e-5)
-    t, speed, _ = speed_series(path)
+    synthetic.write_stop_run(tmp_path / "run.h5", v0=0.01, mu=2e-5)
+    t, speed, _ = speed_series(Results(tmp_path), "run.h5")
     ts, err, decel = stopping_time(t, speed)
     assert ts == pytest.approx(0.01 / (2e-5 * 9.81), rel=1e-6)
     assert decel == pytest.approx(2e-5 * 9.81, rel=1e-6)
@@ -46,8 +46,10 @@ def test_derived_entry_finds_pairs_in_kernel_and_other_layouts():
 
 
 def test_table2_from_the_synthetic_reference(world):
-    assert q("derived_contact", world, key="t_c").value == pytest.approx(2.45e-3)
-    assert q("time_step", world).value == pytest.approx(2.45e-3 / 60)
+    tc = synthetic.DERIVED["pairs"]["small-small"]["t_c"]
+    assert tc == pytest.approx(2.445e-3, rel=1e-3)          # Table II: 2.4e-3 s
+    assert q("derived_contact", world, key="t_c").value == pytest.approx(tc)
+    assert q("time_step", world).value == pytest.approx(tc / 60)
 
 
 def test_dominant_period_recovers_the_layer_spacing():
@@ -109,3 +111,16 @@ def test_shear_transition_brackets_the_first_non_shearing_phi(world):
     m = q("shear_transition_phi", world, study="phi")
     assert m.value == pytest.approx((0.784 + 0.793) / 2) and m.err == pytest.approx(0.0045)
 
+
+
+def test_a_flipped_tail_exponent_sign_is_refused_not_folded(tmp_path):
+    """The contract stores tail_exponent < 0. A reduction that flipped the sign once passed
+    force_tail_exponent_reduction through abs(); now the quantity refuses it."""
+    from shearcell_analysis import contract
+    root = synthetic.paper_world(tmp_path)
+    assert q("force_tail_attr", Results(root), study="reference").value == pytest.approx(0.85)
+    ds = contract.open_dataset(root / "studies" / "reference.nc")
+    ds["force_pdf"].attrs["tail_exponent"] = 0.85
+    contract.write_dataset(ds, root / "studies" / "reference.nc", "flip the sign")
+    with pytest.raises(contract.ContractError, match="not negative"):
+        q("force_tail_attr", Results(root), study="reference")

@@ -2,7 +2,7 @@
 import numpy as np
 
 from shearcell_analysis.fabric import angle_histograms, major_axis_angle, mean_fabric
-from shearcell_analysis.h5run import Contacts
+from shearcell_analysis.contract import Contacts
 from shearcell_analysis.stress import disk_stress, normal_stress
 
 

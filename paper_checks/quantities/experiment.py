@@ -9,7 +9,6 @@ from .bands import band_value, source_profile
 from .fluctuations import pdf_at
 from .. import experiment
 from ..model import NotComputable, Profile, Scalar
-from ..results import STUDIES
 
 
 @quantity("experiment_profile_distance")
@@ -35,7 +34,7 @@ def shear_transition_phi(res, study="phi", at=1.0, threshold=0.1, reference=0.81
     """Packing fraction (the study's phi axis) halfway between the densest run that does not
     shear and the loosest run above it that does; 'shears' means v_t(r = at) is at least
     `threshold` times that of the reference run. The error is half the gap between the two."""
-    dim = STUDIES[study]
+    dim = res.param_dim(study)
     phis = sorted(res.param_values(study))
     ref, ref_e = band_value(res, {"study": study, "select": {dim: reference}}, at=at)
     if ref <= 0:

@@ -6,7 +6,7 @@ import numpy as np
 
 from . import quantity
 from ..model import NotComputable, Scalar
-from ..results import geometry
+from ..results import contract, geometry
 
 
 @quantity("force_tail_fit")
@@ -29,13 +29,10 @@ def force_tail_fit(res, study, x_min=1.5, min_points=4):
 
 @quantity("force_tail_attr")
 def force_tail_attr(res, study):
-    """The reduction's fitted tail exponent, as a positive decay rate (the sign the file
-    stores it with is not fixed by the contract)."""
+    """The reduction's fitted tail exponent as a positive decay rate k = -tail_exponent: the
+    contract stores the exponent negative; a positive one is refused (contract.tail_decay_rate)."""
     da = res.var(study, "force_pdf")
-    if "tail_exponent" not in da.attrs:
-        raise NotComputable("force_pdf has no tail_exponent attribute")
-    k = abs(float(da.attrs["tail_exponent"]))
-    e = abs(float(da.attrs.get("tail_exponent_err", 0.0)))
+    k, e = contract.tail_decay_rate(da, f"{study}.nc force_pdf")
     return Scalar(k, e, {"stored": float(da.attrs["tail_exponent"])})
 
 

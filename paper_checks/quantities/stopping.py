@@ -1,28 +1,18 @@
 """Claim 2: bottom friction stops a lone disk. Reads the kernel's H5 of the one-disk scene."""
 from __future__ import annotations
 
-import json
-
-import h5py
 import numpy as np
 
 from . import quantity
 from ..model import NotComputable, Scalar
 
 
-def speed_series(path):
-    """(t, |v|) of disk 0, t from the first snapshot."""
-    if not path.exists():
-        raise NotComputable(f"missing input {path}")
-    with h5py.File(path, "r") as f:
-        grp = f["particles/disks/velocity"]
-        t = np.asarray(grp["time"][...], float)
-        v = np.asarray(grp["value"][...], float)
-        config = f["parameters"].attrs.get("config") if "parameters" in f else None
+def speed_series(res, rel):
+    """(t, |v|, config) of disk 0, t from the first snapshot (the file read by the contract)."""
+    t, v, cfg = res.run_file(rel)
     if v.ndim != 3 or v.shape[0] < 3:
         raise NotComputable(f"velocity has shape {v.shape}: need [T >= 3, N, 2]")
-    cfg = json.loads(config) if config is not None else {}
-    return t - t[0], np.hypot(v[:, 0, 0], v[:, 0, 1]), cfg
+    return t, np.hypot(v[:, 0, 0], v[:, 0, 1]), cfg
 
 
 def stopping_time(t, speed, lo=0.1, hi=0.9):
@@ -46,7 +36,7 @@ def stopping_time(t, speed, lo=0.1, hi=0.9):
 @quantity("stopping_time")
 def stop_time(res, path="checks/bottom_stop/run.h5", against="seconds"):
     """Stopping time in s, or (against = 'analytic') its ratio to v0 / (mu_bottom g)."""
-    t, speed, cfg = speed_series(res.path(path))
+    t, speed, cfg = speed_series(res, path)
     ts, err, decel = stopping_time(t, speed)
     details = {"v0": float(speed[0]), "deceleration": decel,
                "first_below_1e-6": float(t[np.argmax(speed < 1e-6)]) if np.any(speed < 1e-6) else None}

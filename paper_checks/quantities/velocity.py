@@ -81,8 +81,7 @@ def vt_crossing_pair(res, a, b):
 
 def study_series(res, study, r_range, values=None):
     """Band mean of v_t for each value of the study parameter, by increasing value."""
-    from ..results import STUDIES
-    dim = STUDIES[study]
+    dim = res.param_dim(study)
     vals = sorted(values) if values is not None else sorted(res.param_values(study))
     out, errs = [], []
     for v in vals:
@@ -116,9 +115,8 @@ def vt_study_spread(res, study, r_range, values=None):
 @quantity("vt_study_max_difference")
 def vt_study_max_difference(res, study, r_range):
     """Largest |v_t difference| between any two runs of the study at any r in the band."""
-    from ..results import STUDIES
     da = res.var(study, "vt_mean")
-    dim = STUDIES[study]
+    dim = res.param_dim(study)
     if dim not in da.dims or da.sizes[dim] < 2:
         raise NotComputable(f"{study}: need at least 2 runs along {dim}")
     sub = da.where((da["r"] >= r_range[0]) & (da["r"] <= r_range[1]), drop=True)

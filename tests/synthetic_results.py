@@ -1,8 +1,11 @@
-"""Synthetic results/ trees laid out as docs/data-format.md promises, for tests and demos.
+"""Synthetic results/ trees laid out as docs/data-format.md promises, for the paper_checks tests.
 
 `paper_world` builds a cell that behaves as the paper says (exponential shear zone, oscillating
 spin, layered phi, …), so the checks should mostly pass on it; keyword switches break single
-features so a test can watch the matching claim fail. No number here is meant as a prediction.
+features so a test can watch the matching claim fail. No number here is meant as a prediction:
+the derived contact values (Table II's t_c, e_n and the head-on collision's) are computed from
+the paper's contact law by `head_on`, not typed in. Files are written through
+shearcell_analysis.contract, as the workflow writes them.
 """
 from __future__ import annotations
 
@@ -13,8 +16,13 @@ import h5py
 import numpy as np
 import xarray as xr
 
+from shearcell_analysis import contract
+
 D_SMALL, R_IN, R_OUT = 7.42e-3, 0.1032, 0.2524
 GAP = (R_OUT - R_IN) / D_SMALL
+# Table II
+K_N, GAMMA_N, G = 352.1, 0.19, 9.81
+WEIGHT = {"small": 0.0036, "large": 0.005}
 
 
 def config(omega_in=0.1, omega_out=0.0, mu_bottom=2e-5):
@@ -29,11 +37,38 @@ def config(omega_in=0.1, omega_out=0.0, mu_bottom=2e-5):
     }
 
 
-# as the kernel writes it (kernel/src/io/config.cpp): pairs named after the species
-DERIVED = {"pairs": {"small-small": {"t_c": 2.45e-3, "e_n": 0.28, "t_c_exact": 2.31e-3, "e_n_exact": 0.48},
-                     "small-large": {"t_c": 2.6e-3, "e_n": 0.30},
-                     "small-wall": {"t_c": 3.4e-3, "e_n": 0.4}},
-           "dt": 2.45e-3 / 60, "tc_over_dt": 60}
+def head_on(k, gamma, m_eff):
+    """A head-on collision under the paper's normal law, f = k delta + gamma delta' (Eqs. 1-2),
+    with the dissipative part dropped once the total would attract (normal_law "paper"):
+    (t_c, e_n) of the small-eta formulas t_c = pi / omega, e_n = exp(-eta t_c), and the
+    collision's exact (t_c_exact, e_n_exact), in closed form. Independent of the kernel.
+
+    Until the switch, delta = (v0/w) e^(-eta t) sin(w t) (w^2 = k/m - eta^2, eta = gamma/2m);
+    the total force vanishes at tan(w t_s) = -gamma w / (k - gamma eta); from there the contact
+    is a lossless spring, which releases the disk with speed sqrt(v^2 + (k/m) delta^2) at
+    delta = 0.
+    """
+    w0, eta = np.sqrt(k / m_eff), gamma / (2 * m_eff)
+    w = np.sqrt(w0 ** 2 - eta ** 2)
+    t_c = np.pi / w
+    ts = (np.pi - np.arctan2(gamma * w, k - gamma * eta)) / w
+    d = np.exp(-eta * ts) * np.sin(w * ts) / w
+    v = np.exp(-eta * ts) * (np.cos(w * ts) - eta / w * np.sin(w * ts))
+    return {"t_c": float(t_c), "e_n": float(np.exp(-eta * t_c)),
+            "t_c_exact": float(ts + np.arctan(-d * w0 / v) / w0), "e_n_exact": float(np.hypot(v, w0 * d))}
+
+
+def derived(k=K_N, gamma=GAMMA_N, tc_over_dt=60):
+    """/parameters@derived as the kernel writes it (kernel/src/io/config.cpp), pairs named after
+    the species, with m = G/g (mass_model weight); a wall has infinite mass."""
+    m = {s: w / G for s, w in WEIGHT.items()}
+    pairs = {"small-small": m["small"] / 2, "small-large": m["small"] * m["large"] / (m["small"] + m["large"]),
+             "small-wall": m["small"]}
+    out = {name: {**head_on(k, gamma, me), "m_eff": me} for name, me in pairs.items()}
+    return {"pairs": out, "dt": out["small-small"]["t_c"] / tc_over_dt, "tc_over_dt": tc_over_dt}
+
+
+DERIVED = derived()
 
 
 def _attrs(da, units, long_name, cell_methods=None):
@@ -58,7 +93,7 @@ def _circular_bumps(angle, peaks):
 
 def reduced_run(amplitude=0.5, decay=1.0, floor=1e-5, spin_amp=0.3, layered=True,
                 fabric_into=0.3, omega_in=0.1, omega_out=0.0, corotating=False,
-                tail=0.85, drift=0.0, seed=0, run_id="synthetic"):
+                tail=0.85, drift=0.0, seed=0, run_id="synthetic", derived_values=None):
     rng = np.random.default_rng(seed)
     r = np.linspace(0.2, GAP - 0.3, 50)
     if corotating:
@@ -125,7 +160,8 @@ def reduced_run(amplitude=0.5, decay=1.0, floor=1e-5, spin_amp=0.3, layered=True
         ds[name] = _attrs(xr.DataArray(seg[:, i], dims="chain"), "m", name)
     ds["chain_fn"] = _attrs(xr.DataArray(seg[:, 4], dims="chain"), "N", "normal force")
     ds.attrs.update(source="synthetic", run_id=run_id,
-                    config=json.dumps(config(omega_in, omega_out)), derived=json.dumps(DERIVED),
+                    config=json.dumps(config(omega_in, omega_out)),
+                    derived=json.dumps(DERIVED if derived_values is None else derived_values),
                     spin_sign_convention="s = -omega_z d_small / (2 omega_in R_in)")
     return ds
 
@@ -136,15 +172,20 @@ def _study(runs, dim, values):
     runs = [ds.rename({dim: f"{dim}_r"}) if dim in ds.data_vars else ds for ds in runs]
     ds = xr.concat(runs, dim=xr.DataArray(values, dims=dim, name=dim), combine_attrs="drop_conflicts")
     ds[dim].attrs.update(units="1", long_name=dim)
+    ds.attrs[contract.PARAMETER_DIM_ATTR] = dim
     return ds
 
 
-def paper_world(root, spin_amp=0.3, layered=True, drift=0.0, missing=(), stop_run=True):
-    """Write results/{studies,reduced}/ and the bottom-friction run under `root`."""
+def paper_world(root, spin_amp=0.3, layered=True, drift=0.0, missing=(), stop_run=True, tail=0.85,
+                derived_values=None):
+    """Write results/{studies,reduced}/ and the bottom-friction run under `root`.
+    tail: decay rate of p(f/<f>) (stored as tail_exponent = -tail); derived_values: the
+    reference run's /parameters@derived (default: `derived()` of Table II)."""
     root = Path(root)
     (root / "studies").mkdir(parents=True, exist_ok=True)
     (root / "reduced").mkdir(parents=True, exist_ok=True)
-    ref = reduced_run(spin_amp=spin_amp, layered=layered, drift=drift, run_id="ref")
+    ref = reduced_run(spin_amp=spin_amp, layered=layered, drift=drift, run_id="ref", tail=tail,
+                      derived_values=derived_values)
     studies = {
         "reference": ref,
         "base": reduced_run(decay=1.2, drift=drift, run_id="base", seed=1),
@@ -159,17 +200,20 @@ def paper_world(root, spin_amp=0.3, layered=True, drift=0.0, missing=(), stop_ru
         "phi": _study([reduced_run(a, d) for a, d in [(0.005, 1), (0.3, 1), (0.5, 1), (0.55, 1), (0.02, 0.5)]],
                       "phi", [0.784, 0.793, 0.811, 0.824, 0.834]),
     }
-    ref.to_netcdf(root / "reduced" / "ref.nc", engine="h5netcdf")
+    contract.write_dataset(ref, root / "reduced" / "ref.nc", "tests/synthetic_results.py paper_world")
     for name, ds in studies.items():
         if name not in missing:
-            ds.to_netcdf(root / "studies" / f"{name}.nc", engine="h5netcdf")
+            ds.attrs["study"] = name
+            ds.attrs.setdefault(contract.PARAMETER_DIM_ATTR, "")
+            contract.write_dataset(ds, root / "studies" / f"{name}.nc", "tests/synthetic_results.py paper_world")
     if stop_run:
         write_stop_run(root / "checks" / "bottom_stop" / "run.h5")
     return root
 
 
 def write_stop_run(path, v0=0.01, mu=2e-5, g=9.81, interval=0.5, duration=60.0):
-    """An H5MD-shaped one-disk file whose disk decelerates at mu g, as Eq. 7 says."""
+    """An H5MD-shaped one-disk file whose disk decelerates at mu g, as Eq. 7 says; sealed with
+    the contract's checksum like a kernel result."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     t = np.arange(0.0, duration + 1e-9, interval)
@@ -177,10 +221,11 @@ def write_stop_run(path, v0=0.01, mu=2e-5, g=9.81, interval=0.5, duration=60.0):
     vel = np.zeros((t.size, 1, 2))
     vel[:, 0, 0] = speed
     cfg = {"scene": "particles", "gravity": g, "bottom_friction": {"mu": mu, "v_reg": 1e-5}}
-    with h5py.File(path, "w") as f:
-        grp = f.create_group("particles/disks/velocity")
+    with h5py.File(path, "w", userblock_size=contract.USERBLOCK) as f:
+        grp = f.create_group(f"{contract.DISKS}/{contract.VELOCITY}")
         grp["step"] = np.arange(t.size, dtype=np.int64)
         grp["time"] = t
         grp["value"] = vel
-        f.create_group("parameters").attrs["config"] = json.dumps(cfg)
+        f.create_group(contract.PARAMETERS).attrs["config"] = json.dumps(cfg)
+    contract.seal_result(path)
     return path
