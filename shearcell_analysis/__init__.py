@@ -1,4 +1,6 @@
-"""Analysis and planning code shared by the workflow scripts, the figures and the tests.
+"""The reductions: a kernel run file (H5MD) into NetCDF, and the reduced runs of a study into
+one file. Nothing else: run planning and the results page are workflow code (workflow/lib/).
 
-Plain numpy, xarray and h5py only. The layouts read and written here are docs/data-format.md.
+contract.py is the one reader and writer of the layouts of docs/data-format.md; plain numpy,
+xarray and h5py only.
 """

@@ -4,7 +4,7 @@ import copy
 from conftest import ROOT
 from snakemake.utils import validate
 
-from shearcell_analysis.plan import build_plan, load_yaml
+from workflow.lib.plan import build_plan, load_yaml
 
 SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
 KERNEL_SCHEMA = load_yaml(str(ROOT / "workflow" / "schemas" / "kernel.schema.yaml"))

@@ -1,5 +1,5 @@
 """The results page: captions from the figure scripts, wall times from benchmarks, checks nested."""
-from shearcell_analysis.page import caption, render
+from workflow.lib.page import caption, render
 
 
 def test_page_gathers_figures_runs_and_checks(tmp_path):

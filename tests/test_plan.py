@@ -2,7 +2,7 @@
 import pytest
 from plan_helpers import merged, plan_of
 
-from shearcell_analysis.plan import PlanError, run_id
+from workflow.lib.plan import PlanError, run_id
 
 
 def point(plan, study, value=None):

@@ -1,7 +1,7 @@
 """Every key of the workflow's config schemas has a description and a default."""
 from conftest import ROOT
 
-from shearcell_analysis.plan import load_yaml
+from workflow.lib.plan import load_yaml
 
 # The wall definition is shared by both rings, whose own radius/omega defaults differ
 # (inner 0.1032 m at 0.1 s-1, outer 0.2524 m at rest): those defaults sit where it is used.

@@ -5,7 +5,7 @@ from glob import glob
 from pathlib import Path
 
 sys.path.insert(0, str(Path(workflow.basedir).parent))
-from shearcell_analysis.plan import PlanError, build_plan, load_yaml  # noqa: E402
+from workflow.lib.plan import PlanError, build_plan, load_yaml  # noqa: E402
 
 KERNEL_BIN = config["kernel_bin"]
 KERNEL_SCHEMA = load_yaml(str(Path(workflow.basedir) / "schemas" / "kernel.schema.yaml"))

@@ -6,7 +6,7 @@ rule page:
         figures=FIGURE_FILES,
         checks="results/checks.md",
         benchmarks=expand("results/benchmarks/simulate/{run_id}.tsv", run_id=RUN_IDS),
-        code="shearcell_analysis/page.py",
+        code="workflow/lib/page.py",
         configs=expand("results/runs/{run_id}/config.json", run_id=RUN_IDS),
     output:
         "results/index.md",

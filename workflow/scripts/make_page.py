@@ -1,11 +1,10 @@
 """Snakemake script: write results/index.md."""
 import json
-import sys
 from pathlib import Path
 
-import _repo  # noqa: F401,E402 (puts the repository root on sys.path)
-from shearcell_analysis.page import render  # noqa: E402
-from shearcell_analysis.provenance import git_revision  # noqa: E402
+import _repo  # noqa: F401 (puts the repository root on sys.path)
+from shearcell_analysis.provenance import git_revision
+from workflow.lib.page import render
 
 sm = snakemake  # noqa: F821
 benchmarks = {Path(p).stem: p for p in sm.input.benchmarks}
