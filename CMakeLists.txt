@@ -22,6 +22,8 @@ add_custom_target(git_revision
 
 add_library(shearcell_core STATIC
   kernel/src/io/config.cpp
+  kernel/src/io/keys.cpp
+  kernel/src/io/key_table.cpp
   kernel/src/io/json_reader.cpp
   kernel/src/model/derived.cpp
   kernel/src/model/walls.cpp

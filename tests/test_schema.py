@@ -3,9 +3,6 @@ from conftest import ROOT
 
 from workflow.lib.plan import load_yaml
 
-# The wall definition is shared by both rings, whose own radius/omega defaults differ
-# (inner 0.1032 m at 0.1 s-1, outer 0.2524 m at rest): those defaults sit where it is used.
-EXEMPT_DEFAULT = {("kernel", "definitions/wall", "radius"), ("kernel", "definitions/wall", "omega")}
 
 
 def walk(schema, where, found):
@@ -31,7 +28,7 @@ def test_every_key_has_description_and_default():
         assert len(keys) > 30
         for where, key, sub in keys:
             assert "description" in sub, (tag, where, key)
-            if (tag, where.strip("/"), key) not in EXEMPT_DEFAULT:
+            if not sub.get("x-required"):  # the kernel schema marks its required keys
                 assert "default" in sub, (tag, where, key)
     # and the schemas refuse unknown keys in every object they define
     text = (ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text()

@@ -12,9 +12,11 @@ add_executable(shearcell_tests
   test_pair_pass.cpp
   test_near_list.cpp
   test_accuracy.cpp
-  test_subnormal.cpp)
+  test_subnormal.cpp
+  test_keys.cpp)
 target_link_libraries(shearcell_tests PRIVATE shearcell_core GTest::gtest_main)
-target_compile_definitions(shearcell_tests PRIVATE SHEARCELL_BIN="$<TARGET_FILE:shearcell>")
+target_compile_definitions(shearcell_tests PRIVATE SHEARCELL_BIN="$<TARGET_FILE:shearcell>"
+  SHEARCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(shearcell_tests shearcell)
 include(GoogleTest)
 gtest_discover_tests(shearcell_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/keys.hpp"
 #include "run/bench.hpp"
 #include "run/simulation.hpp"
 
@@ -19,6 +20,7 @@ usage:
   shearcell run CONFIG.json -o OUT.h5 [--resume] [--quiet] [--stop-at T]
   shearcell validate CONFIG.json      print the resolved config and derived t_c, e_n
   shearcell bench [--steps N] [--warm T] [--config CONFIG.json]
+  shearcell schema [--yaml | --json | --markdown]   the config keys (default --yaml)
   shearcell --version | --help
 
 run writes OUT.h5 (H5MD, docs/data-format.md) only when the run is complete; it
@@ -69,6 +71,17 @@ int cmd_validate(const std::vector<std::string>& a) {
   return kOk;
 }
 
+// The key table as the workflow's JSON Schema (YAML or JSON) or docs/config.md's tables.
+int cmd_schema(const std::vector<std::string>& a) {
+  const std::string f = a.empty() ? "--yaml" : a[0];
+  if (a.size() > 1) return usage_error("schema: expected at most one of --yaml, --json, --markdown");
+  if (f == "--yaml") std::cout << keys_schema_yaml();
+  else if (f == "--json") std::cout << keys_schema().dump(2) << "\n";
+  else if (f == "--markdown") std::cout << keys_markdown();
+  else return usage_error("schema: unexpected argument '" + f + "'");
+  return kOk;
+}
+
 int cmd_bench(const std::vector<std::string>& a) {
   long steps = 40000;
   double warm = 1.0;
@@ -110,6 +123,7 @@ int main(int argc, char** argv) {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "validate") return cmd_validate(args);
     if (cmd == "bench") return cmd_bench(args);
+    if (cmd == "schema") return cmd_schema(args);
     return usage_error("unknown command '" + cmd + "'");
   } catch (const ConfigError& e) {
     std::cerr << "shearcell: invalid input: " << e.what() << "\n";

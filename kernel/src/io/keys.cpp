@@ -1,0 +1,235 @@
+// THE table of kernel config keys (see keys.hpp): one entry per key, in parse order.
+// Defaults are the paper's Table II. Units are SI, written ASCII ("N m-1").
+#include <cstdint>
+#include <string>
+
+#include "io/config.hpp"
+#include "io/key_builder.hpp"
+
+namespace shearcell {
+
+namespace {
+
+using namespace keydef;
+using nlohmann::json;
+
+// Table II's two species, the defaults of species[0] and species[1].
+const Species kTableII[2] = {{"small", 7.42e-3, 0.0036, 2511}, {"large", 8.99e-3, 0.005, 400}};
+
+// Per-index default of a species field: Table II for the first two, `beyond` after them
+// (null: required).
+template <class F>
+auto species_default(F field, json beyond) {
+  return [field, beyond](const Config&, std::size_t i) -> json { return i < 2 ? json(field(kTableII[i])) : beyond; };
+}
+
+std::vector<Key> ring_keys(const std::string& ring, double radius, double omega, const std::string& what) {
+  const std::string p = "walls." + ring;
+  const bool in = ring == "inner";
+  auto R = [in](Config& c) -> RingConfig& { return in ? c.inner : c.outer; };
+  return {
+      object(p, what),
+      number(p + ".radius", [R](Config& c, std::size_t) -> double& { return R(c).radius; })
+          .unit("m").def(radius).gt(0)
+          .doc(in ? "radius of the smooth cylinder" : "radius of the smooth cylinder after compression"),
+      number(p + ".omega", [R](Config& c, std::size_t) -> double& { return R(c).omega; })
+          .unit("s-1").def(omega).doc("angular velocity during shear, counter-clockwise positive"),
+      number(p + ".bump_radius", [R](Config& c, std::size_t) -> double& { return R(c).bump_radius; })
+          .unit("m").def(1e-3).ge(0).doc("radius of the bumps glued to the ring; 0: a smooth ring"),
+      number(p + ".bump_spacing", [R](Config& c, std::size_t) -> double& { return R(c).bump_spacing; })
+          .unit("m").def(5e-3).gt(0).doc("arc length between bump centres"),
+      number(p + ".bump_offset", [R](Config& c, std::size_t) -> double& { return R(c).bump_offset; })
+          .unit("m").def(0.0)
+          .doc("bump centre radius minus ring radius, within +-bump_radius; 0: half of each bump in the gap"),
+  };
+}
+
+std::vector<Key> make_table() {
+  std::vector<Key> t = {
+      choice("scene", {{"couette", "the paper's Couette cell: lattice fill, compression, shear"},
+                       {"particles", "disks listed in `particles`, rings only with walls.enabled"}},
+             FIELD(c.scene))
+          .def("couette").doc("what is simulated"),
+      integer("seed", FIELD(c.seed)).def(1).ge(0).le(9007199254740991.0)
+          .doc("seeds the species order and the initial velocities (a run is deterministic)"),
+
+      list("species", FIELD(c.species), 2)
+          .derived("two: small and large, Table II", nullptr)
+          .doc("disk species; the first is the reference one (d_small, and the pair e_n gives gamma_n for)"),
+      string("species[].name", FIELD(c.species[i].name))
+          .derived("small, large (Table II), species<i> after",
+                   [](const Config&, std::size_t i) -> json {
+                     return i < 2 ? json(kTableII[i].name) : json("species" + std::to_string(i));
+                   })
+          .doc("label"),
+      number("species[].diameter", FIELD(c.species[i].diameter))
+          .unit("m").gt(0)
+          .derived("7.42e-3, 8.99e-3 (Table II); required after",
+                   species_default([](const Species& s) { return s.diameter; }, nullptr))
+          .doc("disk diameter"),
+      number("species[].weight", FIELD(c.species[i].weight))
+          .unit("N").gt(0)
+          .derived("0.0036, 0.005 (Table II); required after",
+                   species_default([](const Species& s) { return s.weight; }, nullptr))
+          .doc("weight G of one disk: the bottom friction, and m = G/g"),
+      integer("species[].count", FIELD(c.species[i].count))
+          .ge(0).le(2147483647.0)
+          .derived("2511, 400 (Table II); 0 after", species_default([](const Species& s) { return s.count; }, 0))
+          .doc("number of disks (couette); with fill.phi the counts are scaled, keeping their ratio"),
+
+      choice("mass_model", {{"weight", "m = G/g, the only reading that gives Table II's t_c and e_n"},
+                            {"density", "m = density height pi a^2"}},
+             FIELD(c.mass_model))
+          .def("weight").doc("how a disk's mass follows from its species"),
+      number("density", FIELD(c.density)).unit("kg m-3").def(1060.0).gt(0).doc("for mass_model density"),
+      number("height", FIELD(c.height)).unit("m").def(0.006).gt(0).doc("disk height, for mass_model density"),
+      number("gravity", FIELD(c.gravity)).unit("m s-2").def(9.81).gt(0)
+          .doc("g, for m = G/g and the bottom friction"),
+
+      object("contact", "the contact law (Eqs. 1-6)"),
+      choice("contact.normal_law",
+             {{"paper", "where k_n delta + gamma_n v_n would attract, drop the dashpot (f_n = k_n delta)"},
+              {"clamp", "where it would attract, f_n = 0"}},
+             FIELD(c.normal_law))
+          .def("paper").doc("the dashpot's rule where the normal force would attract"),
+      number("contact.k_n", FIELD(c.law.k_n)).unit("N m-1").def(352.1).gt(0).doc("normal stiffness, Eq. 1"),
+      number("contact.gamma_n", FIELD(c.law.gamma_n)).unit("kg s-1").def(0.19).ge(0)
+          .doc("normal damping, Eq. 2"),
+      number("contact.e_n", FIELD(c.e_n_requested)).gt(0).le(1)
+          .absent("contact.gamma_n applies").exclusive("contact.gamma_n").omit()
+          .doc("restitution of a species-0 pair, from which gamma_n is derived (the paper's formula)"),
+      choice("contact.tangential_law",
+             {{"none", "no tangential force"},
+              {"regularized", "Eq. 4: f_t = -sign(v_t) min(gamma_t |v_t|, mu f_n)"},
+              {"coulomb", "Eq. 3: f_t = -sign(v_t) mu f_n"},
+              {"spring", "Eqs. 5-6: a tangential spring k_t = alpha k_n capped at mu f_n (Cundall-Strack)"}},
+             FIELD(c.tangential_law))
+          .def("regularized").doc("the tangential force"),
+      number("contact.gamma_t", FIELD(c.law.gamma_t)).unit("kg s-1").def(0.15).ge(0)
+          .doc("tangential damping of the regularized law, Eq. 4"),
+      number("contact.alpha", FIELD(c.alpha)).def(0.5).ge(0)
+          .doc("k_t = alpha k_n, Eq. 5 (spring law only, which needs alpha > 0)"),
+      number("contact.mu_disk", FIELD(c.mu_disk)).def(0.44).ge(0).doc("Coulomb coefficient disk-disk"),
+      number("contact.mu_wall", FIELD(c.mu_wall)).def(0.44).ge(0).doc("Coulomb coefficient disk-smooth ring"),
+      number("contact.mu_bump", FIELD(c.mu_bump)).def(0.44).ge(0).doc("Coulomb coefficient disk-bump"),
+
+      object("bottom_friction", "friction with the bottom plate, Eq. 7"),
+      number("bottom_friction.mu", FIELD(c.mu_bottom)).def(0.0).ge(0).doc("mu_bottom; 0 switches the pass off"),
+      number("bottom_friction.v_reg", FIELD(c.v_reg)).unit("m s-1").def(1e-5).gt(0)
+          .doc("below this speed the force is mu G v / v_reg, so a disk at rest stays at rest"),
+
+      object("walls", "the two rings"),
+      boolean("walls.enabled", FIELD(c.walls_enabled))
+          .derived("true for couette (which needs them), false for particles",
+                   [](const Config& c, std::size_t) -> json { return c.scene == Scene::Couette; })
+          .doc("both rings present"),
+  };
+  for (auto& k : ring_keys("inner", 0.1032, 0.1, "the inner ring (rotating in the paper)")) t.push_back(k);
+  for (auto& k : ring_keys("outer", 0.2524, 0.0, "the outer ring (at rest in the paper)")) t.push_back(k);
+  const std::vector<Key> rest = {
+      object("fill", "the couette fill: a triangular lattice in an enlarged annulus, compressed to the rings"),
+      number("fill.lattice_spacing", FIELD(c.lattice_spacing)).unit("m").gt(0)
+          .derived("the largest species diameter",
+                   [](const Config& c, std::size_t) -> json {
+                     double d = 0;
+                     for (const auto& s : c.species) d = std::max(d, s.diameter);
+                     return d;
+                   })
+          .doc("lattice spacing a, at least the largest diameter"),
+      number("fill.initial_speed", FIELD(c.initial_speed)).unit("m s-1").def(0.01).ge(0)
+          .doc("each disk starts at this speed in a random direction"),
+      number("fill.phi", FIELD(c.phi)).gt(0).lt(0.91)
+          .absent("the species counts apply").null_in_resolved()
+          .doc("target packing fraction: scales the species counts (ratio kept); resolved as counts, phi null"),
+      choice("fill.phi_definition",
+             {{"paper", "phi is the paper's number, proportional to the disk count: geometric phi = 0.9911 phi"},
+              {"geometric", "phi is the disk area over the annulus area"}},
+             FIELD(c.phi_definition))
+          .def("paper").doc("how fill.phi is read (docs/config.md, packing fraction)"),
+
+      object("protocol", "compression, relaxation, shear"),
+      number("protocol.compression_rate", FIELD(c.compression_rate)).unit("m s-1").def(0.01).gt(0)
+          .doc("speed at which the outer ring moves in to walls.outer.radius (couette)"),
+      number("protocol.relax_time", FIELD(c.relax_time)).unit("s").def(2.0).ge(0)
+          .doc("rings at rest after compression (couette)"),
+      number("protocol.shear_revolutions", FIELD(c.shear_revolutions)).def(2.0).gt(0).omit()
+          .doc("length of the shear phase in revolutions of the faster ring"),
+      number("protocol.shear_time", FIELD(c.shear_time)).unit("s").gt(0)
+          .absent("shear_revolutions / (|omega| / 2 pi) of the faster ring").exclusive("protocol.shear_revolutions")
+          .doc("length of the shear phase (particles: of the run)"),
+
+      object("numerics", "time step, integrator, neighbour lists"),
+      number("numerics.dt", FIELD(c.dt)).unit("s").gt(0)
+          .absent("t_c / tc_over_dt").exclusive("numerics.tc_over_dt")
+          .doc("time step"),
+      number("numerics.tc_over_dt", FIELD(c.tc_over_dt)).def(60.0).ge(5).omit()
+          .doc("dt = t_c / tc_over_dt, t_c of a species-0 pair (a contact needs several steps)"),
+      choice("numerics.integrator",
+             {{"verlet", "velocity Verlet (the paper's); damping and friction see the velocity predicted to full step"},
+              {"gear", "Gear 5-value predictor-corrector"},
+              {"euler", "symplectic Euler"}},
+             FIELD(c.integrator))
+          .def("verlet").doc("the time integrator"),
+      number("numerics.skin", FIELD(c.skin)).unit("m").gt(0)
+          .derived("0.1 species[0].diameter",
+                   [](const Config& c, std::size_t) -> json { return 0.1 * c.species.front().diameter; })
+          .doc("Verlet-table skin: the table is rebuilt when a particle has moved more than skin/2"),
+      number("numerics.near_skin", FIELD(c.near_skin)).unit("m").gt(0)
+          .derived("numerics.skin / 40", [](const Config& c, std::size_t) -> json { return c.skin / 40; })
+          .doc("the force pass evaluates the table entries within this gap, refreshed when a disk moved half of "
+               "it; at most skin (equal: no near list)"),
+      number("numerics.max_overlap_fraction", FIELD(c.max_overlap_fraction)).def(0.5).gt(0).le(1)
+          .doc("a run stops (exit 3) when an overlap exceeds this fraction of the smallest radius"),
+
+      object("output", "what the run writes"),
+      object("output.snapshots", "snapshot schedule, times after the start of shear"),
+      number("output.snapshots.start", FIELD(c.snap_start)).unit("s").ge(0)
+          .derived("62.8 (couette: after one revolution), 0 (particles)",
+                   [](const Config& c, std::size_t) -> json { return c.scene == Scene::Couette ? 62.8 : 0.0; })
+          .doc("first snapshot"),
+      number("output.snapshots.interval", FIELD(c.snap_interval)).unit("s").def(0.2).gt(0)
+          .doc("between snapshots, at least dt"),
+      integer("output.snapshots.count", FIELD(c.snap_count)).def(300).ge(0).le(2147483647.0)
+          .doc("number of snapshots, the last before the end of shear"),
+      boolean("output.contacts", FIELD(c.write_contacts)).def(false).doc("write the contact list at each snapshot"),
+      number("output.observables_interval", FIELD(c.observables_interval)).unit("s").def(0.5).gt(0)
+          .doc("time-series sampling, whole run"),
+      number("output.checkpoint_interval", FIELD(c.checkpoint_interval)).unit("s").def(30.0).gt(0)
+          .doc("checkpoint every this much simulated time"),
+      number("output.progress_interval", FIELD(c.progress_interval)).unit("s").def(10.0).gt(0)
+          .doc("progress line on stderr every this many wall-clock seconds"),
+      string("output.author", FIELD(c.author)).def("shearcell").doc("H5MD author"),
+
+      list("particles", FIELD(c.particles), 0).required().scene("particles")
+          .doc("the disks of a particles scene"),
+      pair("particles[].position", FIELD(c.particles[i].x), FIELD(c.particles[i].y)).unit("m").required()
+          .doc("centre [x, y]"),
+      pair("particles[].velocity", FIELD(c.particles[i].vx), FIELD(c.particles[i].vy)).unit("m s-1")
+          .def(json::array({0.0, 0.0})).doc("[vx, vy]"),
+      number("particles[].spin", FIELD(c.particles[i].spin)).unit("s-1").def(0.0).doc("angular velocity omega_z"),
+      number("particles[].radius", FIELD(c.particles[i].radius)).unit("m").gt(0).required().doc("radius"),
+      integer("particles[].species", FIELD(c.particles[i].species)).def(0).ge(0).le(2147483647.0)
+          .doc("index into species: its weight gives the mass (mass_model weight)"),
+      number("particles[].mass", FIELD(c.particles[i].mass)).unit("kg").gt(0)
+          .derived("from mass_model and the disk's species and radius",
+                   [](const Config& c, std::size_t i) -> json {
+                     const ParticleSpec& p = c.particles[i];
+                     if (p.species >= static_cast<int>(c.species.size()))
+                       throw ConfigError("particles[" + std::to_string(i) + "].species: no such species (" +
+                                         std::to_string(c.species.size()) + " given)");
+                     return mass_of(c, p.species, p.radius);
+                   })
+          .doc("mass"),
+  };
+  t.insert(t.end(), rest.begin(), rest.end());
+  return t;
+}
+
+}  // namespace
+
+const std::vector<Key>& config_keys() {
+  static const std::vector<Key> table = make_table();
+  return table;
+}
+
+}  // namespace shearcell
