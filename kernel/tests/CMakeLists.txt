@@ -13,7 +13,8 @@ add_executable(shearcell_tests
   test_near_list.cpp
   test_accuracy.cpp
   test_subnormal.cpp
-  test_keys.cpp)
+  test_keys.cpp
+  test_extremes.cpp)
 target_link_libraries(shearcell_tests PRIVATE shearcell_core GTest::gtest_main)
 target_compile_definitions(shearcell_tests PRIVATE SHEARCELL_BIN="$<TARGET_FILE:shearcell>"
   SHEARCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
