@@ -32,6 +32,7 @@ add_library(shearcell_core STATIC
   kernel/src/run/stepper.cpp
   kernel/src/run/simulation.cpp
   kernel/src/io/h5md_writer.cpp
+  kernel/src/io/lammps_export.cpp
   kernel/src/run/bench.cpp
   ${VERSION_CPP})
 add_dependencies(shearcell_core git_revision)

@@ -1,4 +1,6 @@
-// shearcell command line: run, validate, bench.
+// shearcell command line: run, validate, bench, export.
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -7,7 +9,9 @@
 #include <vector>
 
 #include "io/keys.hpp"
+#include "io/lammps_export.hpp"
 #include "run/bench.hpp"
+#include "run/transplant.hpp"
 #include "run/simulation.hpp"
 
 using namespace shearcell;
@@ -19,14 +23,24 @@ const char* kUsage = R"(shearcell - 2-D shear cell DEM (Schoellmann, PRE 59, 889
 usage:
   shearcell run CONFIG.json -o OUT.h5 [--resume] [--quiet] [--stop-at T]
   shearcell validate CONFIG.json      print the resolved config and derived t_c, e_n
-  shearcell bench [--steps N] [--warm T] [--config CONFIG.json]
+  shearcell bench [--case NAME[,NAME...]|all] [--list] [--steps N] [--repeat K] [--warm T]
+                  [--config CONFIG.json | --state RUN.h5 [--frame N]]
   shearcell schema [--yaml | --json | --markdown]   the config keys (default --yaml)
+  shearcell export RUN.h5 [--frame N|all] [--lammps DATA] [--dump DUMP] [--forces FILE [--set KEY=VALUE]...]
   shearcell --version | --help
 
 run writes OUT.h5 (H5MD, docs/data-format.md) only when the run is complete; it
 checkpoints to OUT.h5.ckpt every output.checkpoint_interval simulated seconds and on
 SIGINT/SIGTERM; --resume continues from the checkpoint. --stop-at T acts as an
 interruption at simulated time T (for tests).
+bench times --steps steps of each named case (--list names them; default: sheared) on
+one thread after preparing the reference cell (or from snapshot N of RUN.h5 with --state),
+--repeat times round-robin, and prints ns per particle-step (thread CPU time).
+export writes snapshot N of RUN.h5 (0-based, negative from the end; default -1, the last)
+as a LAMMPS data file (atom_style sphere, 2-D: disks, then the bumps of the inner and
+outer ring as atoms) and/or a LAMMPS text dump (--frame all: every snapshot); --forces
+writes the kernel's force and torque on each disk in that state (id fx fy tz), with the
+run's config changed by --set (e.g. --set contact.normal_law=\"clamp\").
 Exit codes: 0 ok, 1 internal error, 2 invalid input, 3 unstable run, 130 interrupted.
 Config keys: docs/config.md.
 )";
@@ -82,26 +96,145 @@ int cmd_schema(const std::vector<std::string>& a) {
   return kOk;
 }
 
+std::vector<std::string> split_names(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t a = 0;
+  while (a <= s.size()) {
+    const std::size_t b = std::min(s.find(',', a), s.size());
+    if (b > a) out.push_back(s.substr(a, b - a));
+    a = b + 1;
+  }
+  return out;
+}
+
 int cmd_bench(const std::vector<std::string>& a) {
-  long steps = 40000;
-  double warm = 1.0;
-  nlohmann::json cfg = bench_config();
+  BenchOptions o;
+  std::string which = "sheared";
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i] == "--steps" && i + 1 < a.size()) steps = std::atol(a[++i].c_str());
-    else if (a[i] == "--warm" && i + 1 < a.size()) warm = std::atof(a[++i].c_str());
-    else if (a[i] == "--config" && i + 1 < a.size()) {
+    if (a[i] == "--steps" && i + 1 < a.size()) o.steps = std::atol(a[++i].c_str());
+    else if (a[i] == "--warm" && i + 1 < a.size()) o.warm = std::atof(a[++i].c_str());
+    else if (a[i] == "--repeat" && i + 1 < a.size()) o.repeat = std::atoi(a[++i].c_str());
+    else if (a[i] == "--case" && i + 1 < a.size()) which = a[++i];
+    else if (a[i] == "--state" && i + 1 < a.size()) o.state_path = a[++i];
+    else if (a[i] == "--frame" && i + 1 < a.size()) o.state_frame = std::atol(a[++i].c_str());
+    else if (a[i] == "--list") {
+      for (const BenchCase& c : bench_cases()) std::printf("%-20s %s\n", c.name.c_str(), c.what.c_str());
+      return kOk;
+    } else if (a[i] == "--config" && i + 1 < a.size()) {
       std::ifstream in(a[++i]);
       if (!in) return usage_error("bench: cannot open " + a[i]);
-      cfg = nlohmann::json::parse(in);
+      o.base = nlohmann::json::parse(in);
     } else return usage_error("bench: unexpected argument '" + a[i] + "'");
   }
-  if (steps < 1) return usage_error("bench: --steps must be >= 1");
-  const BenchResult r = run_bench(cfg, warm, steps, true);
-  std::cout << "disks " << r.disks << "\n"
-            << "steps " << r.steps << "\n"
-            << "contacts_per_disk " << r.contacts_per_disk << "\n"
-            << "table_rebuilds " << r.rebuilds << "\n"
-            << "ns_per_particle_step " << r.ns_per_particle_step << "\n";
+  if (o.steps < 1) return usage_error("bench: --steps must be >= 1");
+  if (o.repeat < 1) return usage_error("bench: --repeat must be >= 1");
+  std::vector<std::string> names;
+  if (which == "all") {
+    for (const BenchCase& c : bench_cases()) names.push_back(c.name);
+  } else {
+    names = split_names(which);
+  }
+  if (names.empty()) return usage_error("bench: --case needs a name (shearcell bench --list)");
+  const std::vector<BenchRow> rows = run_bench_cases(names, o);
+  if (rows.size() == 1) {
+    const BenchResult& r = rows[0].last;
+    const double best = *std::min_element(rows[0].ns.begin(), rows[0].ns.end());
+    std::cout << "case " << rows[0].name << "\n"
+              << "disks " << r.disks << "\n"
+              << "steps " << r.steps << "\n"
+              << "contacts_per_disk " << r.contacts_per_disk << "\n"
+              << "table_rebuilds " << r.rebuilds << "\n"
+              << "ns_per_particle_step " << best << "\n";
+    return kOk;
+  }
+  // One line per case: the minimum over the repeats, the largest, and the ratio of the
+  // minimum to the first case's minimum.
+  const double ref = *std::min_element(rows[0].ns.begin(), rows[0].ns.end());
+  std::printf("%-20s %8s %8s %8s %9s  %s\n", "case", "ns_min", "ns_max", "ratio", "contacts", "what");
+  for (const BenchRow& r : rows) {
+    const double lo = *std::min_element(r.ns.begin(), r.ns.end()), hi = *std::max_element(r.ns.begin(), r.ns.end());
+    std::printf("%-20s %8.2f %8.2f %8.3f %9.2f  %s\n", r.name.c_str(), lo, hi, lo / ref, r.last.contacts_per_disk,
+                r.what.c_str());
+  }
+  return kOk;
+}
+
+// KEY=VALUE -> {"a": {"b": VALUE}} for KEY a.b; VALUE is JSON (a bare word is a string).
+nlohmann::json set_patch(const std::string& kv) {
+  const std::size_t eq = kv.find('=');
+  if (eq == std::string::npos || eq == 0) throw ConfigError("--set: expected KEY=VALUE, got '" + kv + "'");
+  nlohmann::json value;
+  try {
+    value = nlohmann::json::parse(kv.substr(eq + 1));
+  } catch (const nlohmann::json::parse_error&) {
+    value = kv.substr(eq + 1);
+  }
+  const std::string path = kv.substr(0, eq);
+  std::vector<std::string> keys;
+  for (std::size_t a = 0; a <= path.size();) {
+    const std::size_t b = std::min(path.find('.', a), path.size());
+    keys.push_back(path.substr(a, b - a));
+    a = b + 1;
+  }
+  nlohmann::json j = value;
+  for (auto it = keys.rbegin(); it != keys.rend(); ++it) j = nlohmann::json{{*it, j}};
+  return j;
+}
+
+int cmd_export(const std::vector<std::string>& a) {
+  std::string in, data, dump, forces, frame_arg = "-1";
+  nlohmann::json patch = nlohmann::json::object();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] == "--frame" && i + 1 < a.size()) frame_arg = a[++i];
+    else if (a[i] == "--lammps" && i + 1 < a.size()) data = a[++i];
+    else if (a[i] == "--dump" && i + 1 < a.size()) dump = a[++i];
+    else if (a[i] == "--forces" && i + 1 < a.size()) forces = a[++i];
+    else if (a[i] == "--set" && i + 1 < a.size()) patch.merge_patch(set_patch(a[++i]));
+    else if (in.empty() && a[i][0] != '-') in = a[i];
+    else return usage_error("export: unexpected argument '" + a[i] + "'");
+  }
+  if (in.empty()) return usage_error("export: missing RUN.h5");
+  if (data.empty() && dump.empty() && forces.empty()) return usage_error("export: nothing to write (--lammps, --dump or --forces)");
+  const bool all = frame_arg == "all";
+  char* end = nullptr;
+  const long frame = all ? 0 : std::strtol(frame_arg.c_str(), &end, 10);
+  if (!all && (end == frame_arg.c_str() || *end != '\0')) return usage_error("export: --frame takes an integer or 'all'");
+  if (all && (!data.empty() || !forces.empty())) return usage_error("export: --frame all is for --dump only");
+  try {
+    if (all) {
+      const std::size_t n = h5md_frame_count(in);
+      for (std::size_t k = 0; k < n; ++k) append_lammps_dump(read_h5md_frame(in, static_cast<long>(k)), dump, k == 0);
+      std::cerr << "shearcell: wrote " << n << " frames to " << dump << "\n";
+      return kOk;
+    }
+    const H5mdFrame f = read_h5md_frame(in, frame);
+    if (!data.empty()) write_lammps_data(f, data);
+    if (!dump.empty()) append_lammps_dump(f, dump, true);
+    if (!forces.empty()) {
+      nlohmann::json cfg = nlohmann::json::parse(f.config);
+      cfg["fill"].erase("phi");  // the counts are resolved
+      cfg.merge_patch(patch);
+      Simulation sim(parse_config(cfg));
+      const World& w = sim.world();
+      if (w.d.n != f.x.size()) throw ConfigError("export --forces: the config builds " + std::to_string(w.d.n) + " disks, the file has " + std::to_string(f.x.size()));
+      for (std::size_t i = 0; i < w.d.n; ++i)
+        if (w.d.radius[i] != f.radius[i] || w.d.mass[i] != f.mass[i])
+          throw ConfigError("export --forces: disk " + std::to_string(i) + " differs from the file's (radius or mass): --set changed the disks");
+      transplant(DiskState{f.x, f.y, f.vx, f.vy, f.w, static_cast<long>(f.step)}, sim, true);
+      std::FILE* o = std::fopen(forces.c_str(), "w");
+      if (!o) throw std::runtime_error("cannot write " + forces);
+      std::fprintf(o, "# shearcell forces on %s frame %zu (t = %.17g s): id fx fy tz (N, N m)\n", in.c_str(), f.index, f.time);
+      for (std::size_t i = 0; i < w.d.n; ++i)
+        std::fprintf(o, "%zu %.17g %.17g %.17g\n", i + 1, w.d.fx[i], w.d.fy[i], w.d.tq[i]);
+      if (std::fclose(o) != 0) throw std::runtime_error("cannot write " + forces);
+    }
+    std::cerr << "shearcell: frame " << f.index << " of " << f.frames << " (step " << f.step << ", t = " << f.time
+              << " s): " << f.x.size() << " disks, " << f.inner.bx.size() + f.outer.bx.size() << " bumps\n";
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const ConfigError*>(&e)) throw;
+    std::cerr << "shearcell: export: " << e.what() << "\n";
+    return kBadInput;
+  }
   return kOk;
 }
 
@@ -124,6 +257,7 @@ int main(int argc, char** argv) {
     if (cmd == "validate") return cmd_validate(args);
     if (cmd == "bench") return cmd_bench(args);
     if (cmd == "schema") return cmd_schema(args);
+    if (cmd == "export") return cmd_export(args);
     return usage_error("unknown command '" + cmd + "'");
   } catch (const ConfigError& e) {
     std::cerr << "shearcell: invalid input: " << e.what() << "\n";

@@ -31,6 +31,9 @@ class Simulation {
   void advance(long steps);
   // One recorded step; returns the observables of its instant (tests, diagnostics).
   ObservableRow observe();
+  // For the benchmark: one recorded step that takes a snapshot, as the time loop does
+  // (positions, velocities, spins; contacts when the config writes them).
+  void snapshot() { record(true, false); }
   const Recorder& last_record() const { return rec_; }
   World& world() { return w_; }
   const Schedule& schedule() const { return s_; }

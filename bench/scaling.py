@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""How the kernel's cost grows with the number of disks (issue #8; docs/speed.md, "Scaling").
+
+Cells of N disks in a wider annulus at the same packing fraction (the paper's phi = 0.811,
+Table II species in the reference ratio, the reference inner ring, turning at 0.1 s-1),
+each prepared by compression in 2 s, 0.5 s of relaxation and 0.5 s of shear, then timed
+with `shearcell bench` (thread CPU time, ns per particle-step):
+
+  one core     each N alone, pinned to --cpu;
+  two cores    two runs of the same cell side by side, pinned to cores 0 and 1 (what the
+               workflow does with `--cores 2`), against one alone on the same machine.
+
+  /usr/bin/python3 bench/scaling.py [--sizes 3000,30000,300000,1000000] [--repeat 3]
+                                    [--side-by-side 3000,30000] [--json out.json]
+"""
+import argparse
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+KERNEL = ROOT / "build" / "bin" / "shearcell"
+R_IN, R_OUT, N_REF = 0.1032, 0.2524, 2911
+
+
+def outer_radius(n):
+    """R_out of an annulus around the reference inner ring holding n disks at the reference phi."""
+    return math.sqrt(R_IN ** 2 + (n / N_REF) * (R_OUT ** 2 - R_IN ** 2))
+
+
+def cell_config(n):
+    r_out = outer_radius(n)
+    # The lattice fill is looser than the packing (phi 0.66 against 0.80): it starts at
+    # R_fill ~ sqrt(R_in^2 + 1.22 (R_out^2 - R_in^2)); compress that gap in 2 s.
+    r_fill = math.sqrt(R_IN ** 2 + 1.23 * (r_out ** 2 - R_IN ** 2))
+    return {"fill": {"phi": 0.811},
+            "walls": {"outer": {"radius": r_out}},
+            "bottom_friction": {"mu": 2e-5},
+            "protocol": {"compression_rate": max(0.01, (r_fill - r_out) / 2.0), "relax_time": 0.5,
+                         "shear_time": 600.0},
+            "output": {"snapshots": {"count": 0}}}
+
+
+def steps_for(n):
+    return max(2000, min(40000, int(2e9 / n)))  # ~2e9 particle-steps, at most 40k steps
+
+
+def bench(cfg_path, steps, repeat, cpu):
+    cmd = ["taskset", "-c", str(cpu), str(KERNEL), "bench", "--config", str(cfg_path), "--warm", "0.5",
+           "--steps", str(steps), "--repeat", str(repeat)]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"scaling: {' '.join(cmd)} failed:\n{r.stderr[-3000:]}")
+    rounds = [float(x) for x in re.findall(r"round \d+: [0-9.]+ s cpu, [0-9.]+ s wall, ([0-9.]+) ns", r.stderr)]
+    prep = re.search(r"prepared in ([0-9.]+) s cpu", r.stderr)
+    disks = int(re.search(r"disks (\d+)", r.stdout).group(1))
+    contacts = float(re.search(r"contacts_per_disk ([0-9.]+)", r.stdout).group(1))
+    return {"disks": disks, "ns": rounds, "ns_min": min(rounds), "contacts_per_disk": contacts,
+            "prep_cpu_s": float(prep.group(1)) if prep else None}
+
+
+def side_by_side(cfg_path, steps, repeat):
+    """Two benches of the same cell at once, on cores 0 and 1."""
+    procs = [subprocess.Popen(["taskset", "-c", str(c), str(KERNEL), "bench", "--config", str(cfg_path), "--warm",
+                               "0.5", "--steps", str(steps), "--repeat", str(repeat)],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for c in (0, 1)]
+    out = []
+    for p in procs:
+        so, se = p.communicate()
+        if p.returncode != 0:
+            sys.exit("scaling: side-by-side bench failed:\n" + se[-3000:])
+        out.append(min(float(x) for x in re.findall(r"round \d+: [0-9.]+ s cpu, [0-9.]+ s wall, ([0-9.]+) ns", se)))
+    return out
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--sizes", default="3000,30000,300000,1000000")
+    p.add_argument("--side-by-side", default="3000,30000", help="sizes also run two at a time (cores 0 and 1)")
+    p.add_argument("--repeat", type=int, default=3)
+    p.add_argument("--cpu", type=int, default=1)
+    p.add_argument("--json")
+    a = p.parse_args()
+    cpu_model = next((l.split(":", 1)[1].strip() for l in subprocess.run(["lscpu"], capture_output=True, text=True)
+                      .stdout.splitlines() if l.startswith("Model name")), "?")
+    print(f"CPU: {cpu_model}; load {os.getloadavg()[0]:.2f}", flush=True)
+    work = Path(tempfile.mkdtemp(prefix="scaling_"))
+    results = {"cpu": cpu_model, "sizes": []}
+    pairs = {int(x) for x in a.side_by_side.split(",") if x}
+    for n in (int(x) for x in a.sizes.split(",")):
+        cfg = work / f"cell_{n}.json"
+        cfg.write_text(json.dumps(cell_config(n)))
+        steps = steps_for(n)
+        r = bench(cfg, steps, a.repeat, a.cpu)
+        r.update({"requested": n, "outer_radius": outer_radius(n), "steps": steps, "load": os.getloadavg()[0]})
+        line = (f"N = {r['disks']:8d} (R_out {r['outer_radius']:.3f} m, {r['contacts_per_disk']:.2f} contacts per disk): "
+                f"{r['ns_min']:.2f} ns per particle-step (min of {a.repeat} x {steps} steps; all {r['ns']})")
+        if n in pairs:
+            both = side_by_side(cfg, steps, a.repeat)
+            r["side_by_side_ns"] = both
+            line += f"; two side by side: {both[0]:.2f} and {both[1]:.2f} ns"
+        results["sizes"].append(r)
+        print(line + f"; load {r['load']:.2f}", flush=True)
+    if a.json:
+        Path(a.json).write_text(json.dumps(results, indent=1))
+
+
+if __name__ == "__main__":
+    main()
