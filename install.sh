@@ -12,10 +12,12 @@ packages=(
   libeigen3-dev libhdf5-dev nlohmann-json3-dev libgtest-dev hdf5-tools
   python3 python3-numpy python3-scipy python3-xarray python3-h5py python3-h5netcdf
   python3-matplotlib python3-yaml python3-jsonschema python3-pytest snakemake
+  ffmpeg                        # the movies target (workflow/rules/movies.smk, docs/viewing.md)
 )
 # Only for the tests (./test.sh): each line says which tests need it.
 test_packages=(
   clang libclang-rt-14-dev      # kernel/fuzz (libFuzzer) and the AddressSanitizer/UBSan unit-test build
+  paraview python3-paraview     # tests/test_xdmf.py: pvbatch opens the XDMF sidecars (docs/viewing.md)
 )
 
 want=("${packages[@]}")

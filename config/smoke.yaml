@@ -36,3 +36,6 @@ reduce:
 
 resources:
   simulate_runtime_min: {short: 5, long: 10}
+
+# a short movie: 60 of the 240 snapshots, small frames
+movies: {every: 4, size: 480, runtime_min: 10}

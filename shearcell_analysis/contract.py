@@ -275,7 +275,10 @@ def read_run(path, verify=True):
             raise ContractError(f"{path}: {type(e).__name__}: {e}") from None
 
 
-def _read_run(f, path):
+def _read_run(f, path, lazy=False):
+    """lazy: the time series and the contact arrays stay h5py datasets (RunFrames reads them
+    one snapshot at a time); else everything is read into numpy arrays."""
+    load = (lambda d: d) if lazy else (lambda d: d[()])
     disks = _need(f, DISKS, path)
     for name in TIME_SERIES:
         for part in ("step", "time", "value"):
@@ -296,9 +299,9 @@ def _read_run(f, path):
     creator = _attrs(f["h5md/creator"]) if "h5md/creator" in f else {}
     run = Run(
         time=disks[f"{POSITION}/time"][()] - shear_start,
-        position=disks[f"{POSITION}/value"][()],
-        velocity=disks[f"{VELOCITY}/value"][()],
-        omega=disks[f"{ANGULAR_VELOCITY}/value"][()],
+        position=load(disks[f"{POSITION}/value"]),
+        velocity=load(disks[f"{VELOCITY}/value"]),
+        omega=load(disks[f"{ANGULAR_VELOCITY}/value"]),
         radius=_need(f, f"{DISKS}/{RADIUS}", path)[()],
         species=_need(f, f"{DISKS}/{SPECIES}", path)[()],
         config=config, derived=derived, walls=walls, shear_start=shear_start,
@@ -315,16 +318,16 @@ def _read_run(f, path):
             _need(f, f"{CONTACTS}/{name}", path)
         if PARTNER_KINDS_ATTR not in c.attrs:
             raise ContractError(f"{path}: /{CONTACTS} has no {PARTNER_KINDS_ATTR} attribute")
+        f64 = (lambda d: d) if lazy else (lambda d: d[()].astype(np.float64))
         run.contacts = Contacts(
-            offset=c["offset"][()], i=c["i"][()], kind=c["partner_kind"][()], j=c["j"][()],
-            normal=c["normal"][()].astype(np.float64), fn=c["fn"][()].astype(np.float64),
-            ft=c["ft"][()].astype(np.float64),
+            offset=c["offset"][()], i=load(c["i"]), kind=load(c["partner_kind"]), j=load(c["j"]),
+            normal=f64(c["normal"]), fn=f64(c["fn"]), ft=f64(c["ft"]),
             kinds=partner_kinds(c.attrs[PARTNER_KINDS_ATTR], path),
         )
         M = run.contacts.i.size
         if run.contacts.offset.shape != (T + 1,) or (T and run.contacts.offset[-1] != M):
             raise ContractError(f"{path}: /{CONTACTS}/offset does not index {M} contacts in {T} snapshots")
-        if M and (run.contacts.kind.min() < 0 or run.contacts.kind.max() >= len(run.contacts.kinds)):
+        if M and not lazy and (run.contacts.kind.min() < 0 or run.contacts.kind.max() >= len(run.contacts.kinds)):
             raise ContractError(f"{path}: /{CONTACTS}/partner_kind outside 0..{len(run.contacts.kinds) - 1}")
     for key in SCENE_POSITIONS:
         if f"scene/{key}" in f:
@@ -354,6 +357,98 @@ def read_velocities(path, verify=True):
     except (OSError, KeyError) as e:
         raise ContractError(f"{path}: {type(e).__name__}: {e}") from None
     return t - (t[0] if t.size else 0.0), v, config
+
+
+@dataclass
+class Snapshot:
+    """One position snapshot of a run file (RunFrames.snapshot)."""
+    index: int
+    time: float                 # s after the start of shear
+    position: np.ndarray        # [N, 2] m
+    velocity: np.ndarray        # [N, 2] m s-1
+    omega: np.ndarray           # [N] s-1
+    contacts: Contacts = None   # this snapshot's contacts alone (offset [0, M]), or None
+
+
+class RunFrames:
+    """A run file opened to be read one snapshot at a time, for what must not hold every
+    snapshot in memory (the movies, the XDMF sidecars):
+
+        with contract.RunFrames(path) as frames:
+            frames.run          # a Run whose time series (and contact arrays) are unread datasets
+            frames.snapshot(k)  # Snapshot k as numpy arrays
+            frames.datasets()   # H5MD path, shape and dtype of each snapshot element
+            frames.stored_time  # the snapshot times as the file stores them
+
+    verify: check the checksum first (ChecksumError), as read_run does."""
+
+    def __init__(self, path, verify=True):
+        import h5py
+
+        self.path = str(path)
+        if verify:
+            verify_result(self.path)
+        try:
+            self._f = h5py.File(self.path, "r")
+        except OSError as e:
+            raise ContractError(f"{self.path}: not a readable HDF5 file ({e})") from None
+        try:
+            self.run = _read_run(self._f, self.path, lazy=True)
+        except (KeyError, ValueError, TypeError, OSError) as e:
+            self._f.close()
+            if isinstance(e, ContractError):
+                raise
+            raise ContractError(f"{self.path}: {type(e).__name__}: {e}") from None
+        # the snapshot times as stored (s since the start of the simulation), bit for bit
+        self.stored_time = self._f[f"{DISKS}/{POSITION}/time"][()]
+        c = self.run.contacts
+        self._contact_time = None
+        if c is not None:
+            self._contact_time = self._f[f"{CONTACTS}/time"][()] - self.run.shear_start
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def close(self):
+        self._f.close()
+
+    def __len__(self):
+        return int(self.run.time.size)
+
+    def snapshot(self, k):
+        run = self.run
+        t = float(run.time[k])
+        snap = Snapshot(k, t, run.position[k], run.velocity[k], run.omega[k])
+        c = run.contacts
+        if c is not None:
+            # /contacts has one entry per position snapshot (section 1); matched by time
+            kc = int(np.argmin(np.abs(self._contact_time - t)))
+            if abs(self._contact_time[kc] - t) <= 1e-9 * max(1.0, abs(t)):
+                a, b = int(c.offset[kc]), int(c.offset[kc + 1])
+                kind = c.kind[a:b]
+                if kind.size and (kind.min() < 0 or kind.max() >= len(c.kinds)):
+                    raise ContractError(f"{self.path}: /{CONTACTS}/partner_kind outside 0..{len(c.kinds) - 1}")
+                snap.contacts = Contacts(
+                    offset=np.array([0, b - a]), i=c.i[a:b], kind=kind, j=c.j[a:b],
+                    normal=c.normal[a:b].astype(np.float64), fn=c.fn[a:b].astype(np.float64),
+                    ft=c.ft[a:b].astype(np.float64), kinds=c.kinds)
+        return snap
+
+    def datasets(self):
+        """{element: (H5MD path, shape, dtype)} of the snapshot series and the per-disk constants."""
+        out = {}
+        for name in TIME_SERIES:
+            d = self._f[f"{DISKS}/{name}/value"]
+            out[name] = (f"/{DISKS}/{name}/value", tuple(d.shape), np.dtype(d.dtype))
+        for name in (RADIUS, SPECIES, MASS):
+            if f"{DISKS}/{name}" in self._f:
+                d = self._f[f"{DISKS}/{name}"]
+                out[name] = (f"/{DISKS}/{name}", tuple(d.shape), np.dtype(d.dtype))
+        out["time"] = (f"/{DISKS}/{POSITION}/time", (len(self),), np.dtype(np.float64))
+        return out
 
 
 # ---------------------------------------------------------------------------------------------

@@ -152,6 +152,50 @@ properties:
       simulate_mem_mb: {type: integer, minimum: 1, description: "memory of a simulation (MB)", default: 2000}
       simulate_runtime_min: {type: object, additionalProperties: {type: integer}, description: "runtime (minutes) per schedule name", default: {short: 120, long: 480}}
       reduce_mem_mb: {type: integer, minimum: 1, description: "memory of a reduction (MB)", default: 4000}
+  movies:
+    type: object
+    additionalProperties: false
+    description: "the movies target: results/movies/<name>.mp4 (docs/viewing.md)"
+    default: {}
+    properties:
+      runs:
+        type: array
+        description: >
+          what to film: a single-run study (reference, reversed, outer, base) or study=value
+          (mu=0.05), or an object {run, name, and any key below} to set that movie's own options
+        items:
+          oneOf:
+            - {type: string, pattern: "^[A-Za-z0-9_]+(=[-+0-9.eE]+)?$"}
+            - type: object
+              additionalProperties: false
+              description: "one movie with its own options; a key left null takes the movies setting"
+              properties:
+                run: {type: string, pattern: "^[A-Za-z0-9_]+(=[-+0-9.eE]+)?$", description: "as a string entry", default: reference}
+                name: {type: ["string", "null"], pattern: "^[A-Za-z0-9_.+-]+$", description: "file name; null: run with = as -", default: null}
+                field: {enum: [vt, spin, stress, null], description: "as movies.field", default: null}
+                chains: {type: ["boolean", "null"], description: "as movies.chains", default: null}
+                every: {type: ["integer", "null"], minimum: 1, description: "as movies.every", default: null}
+                start: {type: ["number", "null"], description: "as movies.start", default: null}
+                end: {type: ["number", "null"], description: "as movies.end", default: null}
+                max_frames: {type: ["integer", "null"], minimum: 1, description: "as movies.max_frames", default: null}
+                fps: {type: ["number", "null"], exclusiveMinimum: 0, description: "as movies.fps", default: null}
+                size: {type: ["integer", "null"], minimum: 64, description: "as movies.size", default: null}
+                crf: {type: ["integer", "null"], minimum: 0, maximum: 51, description: "as movies.crf", default: null}
+                vmin: {type: ["number", "null"], description: "as movies.vmin", default: null}
+                vmax: {type: ["number", "null"], description: "as movies.vmax", default: null}
+        default: [reference, reversed]
+      field: {enum: [vt, spin, stress], description: "disk colour: v_t/(omega R), spin s, or per-disk normal stress (needs contacts)", default: vt}
+      chains: {type: boolean, description: "draw the force-chain network (contacts with f_n > <f_n>; needs contacts)", default: true}
+      every: {type: integer, minimum: 1, description: "film every k-th snapshot", default: 2}
+      start: {type: [number, "null"], description: "first snapshot (s after shear start); null: the first", default: null}
+      end: {type: [number, "null"], description: "last snapshot (s after shear start); null: the last", default: null}
+      max_frames: {type: [integer, "null"], minimum: 1, description: "at most this many frames; null: no limit", default: null}
+      fps: {type: number, exclusiveMinimum: 0, description: "frames per second of the MP4", default: 25}
+      size: {type: integer, minimum: 64, description: "frame height in pixels (the width adds the colour bar)", default: 720}
+      crf: {type: integer, minimum: 0, maximum: 51, description: "x264 constant rate factor (lower: better and larger)", default: 23}
+      vmin: {type: [number, "null"], description: "lower end of the colour scale; null: the field's own", default: null}
+      vmax: {type: [number, "null"], description: "upper end of the colour scale; null: the field's own (stress: 99th percentile)", default: null}
+      runtime_min: {type: integer, minimum: 1, description: "runtime of a movie job (minutes, for SLURM)", default: 120}
   kernel_bin:
     type: string
     description: >
