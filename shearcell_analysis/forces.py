@@ -28,3 +28,18 @@ def tail_exponent(x, x_min):
         return np.nan, np.nan, int(tail.size)
     b = 1.0 / tail.mean()
     return b, b / np.sqrt(tail.size), int(tail.size)
+
+
+def snapshot_forces(run, k, partners="disks", r_range=None):
+    """Normal forces of snapshot k's contacts: disk-disk only (partners='disks', the default) or
+    with the ring and bump contacts ('all'); with r_range = [lo, hi] only the contacts whose
+    disk i lies at lo <= r < hi (r = (r' - R_in) / d_small). Readings of Fig. 21, see
+    docs/workflow.md."""
+    c = run.contacts
+    sl = c.snapshot(k)
+    keep = c.is_kind("disk", sl) if partners == "disks" else np.ones(sl.stop - sl.start, bool)
+    if r_range is not None:
+        p = run.position[k][c.i[sl]]
+        r = (np.hypot(p[:, 0], p[:, 1]) - run.r_in) / run.d_small
+        keep &= (r >= r_range[0]) & (r < r_range[1])
+    return c.fn[sl][keep]

@@ -4,7 +4,7 @@ import json
 import numpy as np
 import xarray as xr
 
-from . import contract, fabric, forces, packing, profiles, stress
+from . import contract, fabric, forces, packing, packing_state, profiles, stress
 from .contract import read_run
 from .kinematics import SPIN_SIGN_CONVENTION, ReductionError, normalised, polar, select
 from .provenance import git_revision
@@ -20,7 +20,10 @@ PAPER_SETTINGS = {
     "pdf_r": [1, 4, 10], "pdf_width": 0.5, "pdf_bins": 60,
     "phi_bin": 0.05, "phi_running": 1.0,
     "fabric_rings": [[0, 6.6], [6.6, 13.2], [13.2, 20]], "fabric_bins": 36, "fabric_partners": "all",
+    "fabric_reading": "time_mean_tensor", "fabric_weight": "none",
     "force_bins": 40, "force_range": [1e-3, 20], "force_tail_from": 1.0,
+    "force_partners": "disks", "force_r_range": None,
+    "packing_snapshots": 30,
     "stress_snapshot": 62.8,
 }
 
@@ -98,15 +101,22 @@ def _contact_vars(run, s, ds):
     F = fabric.mean_fabric(run.position, fidx, c, s["fabric_partners"])
     angle = fabric.major_axis_angle(F)
     rbar = ((np.hypot(run.position[fidx, :, 0], run.position[fidx, :, 1]).mean(0)) - run.r_in) / run.d_small
-    edges, hist, counts = fabric.angle_histograms(angle, rbar, s["fabric_rings"], s["fabric_bins"])
+    reading, weight = s["fabric_reading"], s["fabric_weight"]
+    if reading == "time_mean_tensor" and weight == "none":
+        edges, hist, counts = fabric.angle_histograms(angle, rbar, s["fabric_rings"], s["fabric_bins"])
+    else:
+        edges, hist, counts = fabric.reading_histograms(run.position, fidx, c, run.r_in, run.d_small,
+                                                        s["fabric_rings"], s["fabric_bins"], reading,
+                                                        s["fabric_partners"], weight)
     rings = np.asarray(s["fabric_rings"], float)
     ds.coords["ring"] = xr.Variable("ring", np.arange(len(rings)), {"units": "1", "long_name": "radial ring of the fabric histogram"})
     ds["ring_bounds"] = _var(("ring", "nv"), rings, "1", "ring limits in r")
     ds.coords["angle"] = xr.Variable("angle", 0.5 * (edges[1:] + edges[:-1]),
                                      {"units": "degree", "long_name": "major-axis angle against the radial direction (counter-clockwise positive)"})
     ds["fabric_angle_hist"] = _var(("ring", "angle"), hist, "degree-1", "density of the fabric major-axis angle",
-                                   cell_methods="time: mean (tensor per disk) disk: sum")
-    ds["fabric_count"] = _var("ring", counts, "1", "disks in each ring")
+                                   cell_methods="time: mean (tensor per disk) disk: sum",
+                                   fabric_reading=reading, fabric_weight=weight)
+    ds["fabric_count"] = _var("ring", counts, "1", "samples in each ring (disks; disk-snapshots or contacts for the other readings)")
     ds["fabric_angle"] = _var("disk", angle, "degree", "major-axis angle of the disk's mean fabric tensor",
                               cell_methods="time: mean (tensor)")
     ds["fabric_r"] = _var("disk", rbar, "1", "mean normalised radius of the disk over the fabric window",
@@ -117,7 +127,7 @@ def _contact_vars(run, s, ds):
 
     # force distribution over the forces window, disk-disk contacts
     gidx = select(run.time, s["forces"], "forces")
-    parts = [c.fn[c.snapshot(k)][c.is_kind("disk", c.snapshot(k))] for k in gidx]
+    parts = [forces.snapshot_forces(run, k, s["force_partners"], s["force_r_range"]) for k in gidx]
     fn = np.concatenate(parts) if parts else np.zeros(0)
     fn = fn[fn > 0]
     if fn.size:
@@ -129,6 +139,8 @@ def _contact_vars(run, s, ds):
         ds["f_bin_bounds"] = _var(("f_bin", "nv"), np.stack([fedges[:-1], fedges[1:]], 1), "1", "f/<f> bin edges")
         ds["force_pdf"] = _var("f_bin", dens, "1", "probability density of normalised normal contact force f/<f>",
                                cell_methods="time: point contact: point (all disk-disk contacts)",
+                               force_partners=s["force_partners"],
+                               force_r_range=json.dumps(s["force_r_range"]),
                                tail_exponent=-b, tail_exponent_err=b_err, tail_from=s["force_tail_from"],
                                tail_samples=n_tail, tail_model="p(x) ~ exp(tail_exponent x), maximum likelihood on x >= tail_from",
                                mean_force=fmean, mean_force_units="N", samples=int(fn.size))
@@ -152,6 +164,32 @@ def _contact_vars(run, s, ds):
     ds["chain_x1"] = _var("chain", p1[:, 0], "m", "contact segment end x (disk j)")
     ds["chain_y1"] = _var("chain", p1[:, 1], "m", "contact segment end y (disk j)")
     ds["chain_fn"] = _var("chain", cfn, "N", "normal force of the contact")
+
+
+def _packing_vars(run, s, ds):
+    """Packing state (shearcell_analysis/packing_state.py) after compression and, averaged over
+    packing_snapshots of the kinematics window, during shear: is the packing jammed?"""
+    k_n = run.config.get("contact", {}).get("k_n")
+    if k_n is None:     # a synthetic file without the kernel's resolved config: no forces to state
+        return
+    k_n = float(k_n)
+    states = {}
+    if "compressed_position" in run.scene:
+        states["compressed"] = [packing_state.state(run.scene["compressed_position"], run.radius, run.walls,
+                                                    k_n, run.d_small)]
+    idx = select(run.time, s["kinematics"], "kinematics")
+    n = int(s["packing_snapshots"])
+    if n > 0:
+        pick = idx[np.unique(np.linspace(0, len(idx) - 1, min(n, len(idx))).round().astype(int))]
+        w_in, w_out = float(run.walls["inner"]["omega"]), float(run.walls["outer"]["omega"])
+        states["sheared"] = [packing_state.state(run.position[k], run.radius, run.walls, k_n, run.d_small,
+                                                 (w_in * run.time[k], w_out * run.time[k])) for k in pick]
+    for phase, sts in states.items():
+        when = ("after compression and relaxation, at the start of shear" if phase == "compressed" else
+                f"mean over {len(sts)} snapshots of the kinematics window")
+        for name, (units, long_name) in packing_state.STATE_VARS.items():
+            ds[f"packing_{phase}_{name}"] = _var((), np.mean([st[name] for st in sts]), units,
+                                                 f"{long_name}, {when}")
 
 
 def _scene_vars(run, ds):
@@ -190,6 +228,7 @@ def reduce_run(path, settings=None, run_id="", profile=""):
     _kinematic_vars(run, s, ds)
     if run.contacts is not None:
         _contact_vars(run, s, ds)
+    _packing_vars(run, s, ds)
     _scene_vars(run, ds)
     _observables(run, ds)
     ring, v_wall = run.drive

@@ -9,17 +9,38 @@ from .bands import log_linear_fit, source_profile
 from ..model import NotComputable, Scalar, Series
 
 
+def linear_fit(x, y, lo, hi):
+    """Least-squares slope of y over lo <= x <= hi and its standard error."""
+    sel = (x >= lo) & (x <= hi) & np.isfinite(y)
+    n = int(np.count_nonzero(sel))
+    if n < 3:
+        raise NotComputable(f"{n} finite points in [{lo}, {hi}]: too few for a slope")
+    xs, ys = x[sel], y[sel]
+    k, c = np.polyfit(xs, ys, 1)
+    resid = ys - (k * xs + c)
+    s2 = float(np.sum(resid ** 2)) / max(n - 2, 1)
+    return float(k), float(np.sqrt(s2 / np.sum((xs - xs.mean()) ** 2)))
+
+
 @quantity("rms_slope_ratio")
-def rms_slope_ratio(res, src, inner, outer, var="vt_rms"):
-    """|d ln rms / dr| in the inner band over that in the outer band."""
+def rms_slope_ratio(res, src, inner, outer, var="vt_rms", scale="log"):
+    """|slope| of rms(r) in the inner band over that in the outer band: of ln rms for
+    scale = 'log' (a semilog plot: 1 for one exponential throughout), of rms itself for
+    scale = 'linear' (what a linear plot such as Fig. 12 shows as steep or slow)."""
     x, y, _ = source_profile(res, src, var, None)
-    k_in, e_in, _, _ = log_linear_fit(x, y, *inner)
-    k_out, e_out, _, _ = log_linear_fit(x, y, *outer)
+    if scale == "log":
+        k_in, e_in, _, _ = log_linear_fit(x, y, *inner)
+        k_out, e_out, _, _ = log_linear_fit(x, y, *outer)
+    elif scale == "linear":
+        k_in, e_in = linear_fit(x, y, *inner)
+        k_out, e_out = linear_fit(x, y, *outer)
+    else:
+        raise ValueError(f"scale must be 'log' or 'linear', not {scale!r}")
     if k_out == 0:
         raise NotComputable("outer slope is exactly 0")
     q = abs(k_in) / abs(k_out)
     err = q * float(np.hypot(e_in / k_in if k_in else 0.0, e_out / k_out))
-    return Scalar(q, err, {"slope_inner": k_in, "slope_outer": k_out})
+    return Scalar(q, err, {"slope_inner": k_in, "slope_outer": k_out, "scale": scale})
 
 
 @quantity("rms_over_mean")
