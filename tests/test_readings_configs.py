@@ -6,7 +6,7 @@ import pytest
 from conftest import ROOT
 from plan_helpers import merged, plan_of
 
-from shearcell_analysis.plan import load_yaml
+from workflow.lib.plan import load_yaml
 
 READINGS = sorted((ROOT / "config" / "readings").glob("*.yaml"))
 
