@@ -11,6 +11,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=x86-64-v3 -fno-math-errno -fno-trapping-math -ffp-contract=off -fno-tree-slp-vectorize")
 add_compile_options(-Wall -Wextra)
 
+# Sanitizer and fuzzing builds (docs/faults.md): kernel/sanitize.sh, kernel/fuzz/run.sh.
+option(SHEARCELL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(SHEARCELL_FUZZ "Build the libFuzzer targets of kernel/fuzz (clang; implies SHEARCELL_SANITIZE)" OFF)
+if(SHEARCELL_SANITIZE OR SHEARCELL_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SHEARCELL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -33,6 +44,10 @@ add_library(shearcell_core STATIC
   kernel/src/run/simulation.cpp
   kernel/src/io/h5md_writer.cpp
   kernel/src/io/lammps_export.cpp
+  kernel/src/io/checkpoint.cpp
+  kernel/src/io/os_file.cpp
+  kernel/src/io/result_file.cpp
+  kernel/src/io/sha256.cpp
   kernel/src/run/bench.cpp
   ${VERSION_CPP})
 add_dependencies(shearcell_core git_revision)
@@ -41,6 +56,10 @@ target_link_libraries(shearcell_core PUBLIC ${HDF5_C_LIBRARIES} nlohmann_json::n
 
 add_executable(shearcell kernel/src/run/main.cpp)
 target_link_libraries(shearcell PRIVATE shearcell_core)
+
+if(SHEARCELL_FUZZ)
+  add_subdirectory(kernel/fuzz)
+endif()
 
 option(SHEARCELL_TESTS "Build the kernel's unit tests" ON)
 if(SHEARCELL_TESTS)

@@ -14,7 +14,13 @@ add_executable(shearcell_tests
   test_accuracy.cpp
   test_subnormal.cpp
   test_keys.cpp
-  test_extremes.cpp)
+  test_extremes.cpp
+  test_integrity.cpp
+  test_checkpoint.cpp
+  test_unstable.cpp
+  test_json_reader.cpp
+  test_fuzz_regressions.cpp
+  ../fuzz/harness.cpp)
 target_link_libraries(shearcell_tests PRIVATE shearcell_core GTest::gtest_main)
 target_compile_definitions(shearcell_tests PRIVATE SHEARCELL_BIN="$<TARGET_FILE:shearcell>"
   SHEARCELL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,62 +1,82 @@
-// Little-endian raw dumps for checkpoints: the same machine writes and reads them, and a
-// checkpoint is only ever read by the binary that wrote it (the config hash is checked).
+// Byte streams for checkpoints (io/checkpoint.hpp): little-endian raw values, each vector
+// preceded by its element count. The reader works on bytes already in memory and checks every
+// count against the bytes that remain BEFORE it allocates, so a damaged or hostile file can
+// make it throw (DamagedFile, naming the file and the field) but never over-read or allocate
+// more than the file holds.
 #pragma once
 #include <cstdint>
-#include <fstream>
-#include <stdexcept>
+#include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
+
+#include "io/os_file.hpp"
 
 namespace shearcell {
 
-class BinWriter {
+static_assert(sizeof(double) == 8 && sizeof(float) == 4, "checkpoints store IEEE doubles and floats");
+
+class ByteWriter {
  public:
-  explicit BinWriter(std::ostream& o) : o_(o) {}
   template <class T>
-  void pod(const T& v) { o_.write(reinterpret_cast<const char*>(&v), sizeof(T)); }
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    raw(&v, sizeof(T));
+  }
   template <class T>
   void vec(const std::vector<T>& v) { vec(v, 0, v.size()); }
   template <class T>
   void vec(const std::vector<T>& v, std::size_t from, std::size_t to) {
+    static_assert(std::is_trivially_copyable_v<T>);
     pod<std::uint64_t>(to - from);
-    if (to > from) o_.write(reinterpret_cast<const char*>(v.data() + from), static_cast<std::streamsize>((to - from) * sizeof(T)));
+    if (to > from) raw(v.data() + from, (to - from) * sizeof(T));
   }
-  void str(const std::string& s) {
-    pod<std::uint64_t>(s.size());
-    o_.write(s.data(), static_cast<std::streamsize>(s.size()));
-  }
+  void raw(const void* p, std::size_t n) { s_.append(static_cast<const char*>(p), n); }
+  std::string& bytes() { return s_; }
 
  private:
-  std::ostream& o_;
+  std::string s_;
 };
 
-class BinReader {
+class ByteReader {
  public:
-  explicit BinReader(std::istream& i) : i_(i) {}
+  // file: named in every error; data, n: the bytes to read (not owned).
+  ByteReader(std::string file, const char* data, std::size_t n) : file_(std::move(file)), p_(data), left_(n) {}
+
   template <class T>
-  T pod() {
-    T v{};
-    i_.read(reinterpret_cast<char*>(&v), sizeof(T));
-    if (!i_) throw std::runtime_error("checkpoint is truncated");
+  T pod(const char* what) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T v;
+    take(&v, sizeof(T), what);
     return v;
   }
+  // A vector of `expected` elements (any count if expected < 0); the count is checked against
+  // the expectation and against the bytes left before anything is allocated.
   template <class T>
-  void vec(std::vector<T>& v, bool append = false) {
-    const auto n = pod<std::uint64_t>();
-    const std::size_t at = append ? v.size() : 0;
-    v.resize(at + n);
-    if (n) i_.read(reinterpret_cast<char*>(v.data() + at), static_cast<std::streamsize>(n * sizeof(T)));
-    if (!i_) throw std::runtime_error("checkpoint is truncated");
+  std::vector<T> vec(const char* what, long long expected = -1) {
+    const auto n = pod<std::uint64_t>(what);
+    if (expected >= 0 && n != static_cast<std::uint64_t>(expected))
+      fail(std::string(what) + ": " + std::to_string(n) + " elements, expected " + std::to_string(expected));
+    if (n > left_ / sizeof(T))
+      fail(std::string(what) + ": " + std::to_string(n) + " elements of " + std::to_string(sizeof(T)) +
+           " bytes, but only " + std::to_string(left_) + " bytes are left (truncated or damaged)");
+    std::vector<T> v(static_cast<std::size_t>(n));
+    if (n) take(v.data(), static_cast<std::size_t>(n) * sizeof(T), what);
+    return v;
   }
-  std::string str() {
-    std::string s(pod<std::uint64_t>(), '\0');
-    i_.read(s.data(), static_cast<std::streamsize>(s.size()));
-    if (!i_) throw std::runtime_error("checkpoint is truncated");
-    return s;
+  void take(void* out, std::size_t n, const char* what) {
+    if (n > left_) fail(std::string(what) + ": " + std::to_string(n) + " bytes needed, " + std::to_string(left_) + " left (truncated)");
+    std::memcpy(out, p_, n);
+    p_ += n;
+    left_ -= n;
   }
+  std::size_t left() const { return left_; }
+  [[noreturn]] void fail(const std::string& why) const { throw DamagedFile(file_ + ": " + why); }
 
  private:
-  std::istream& i_;
+  std::string file_;
+  const char* p_;
+  std::size_t left_;
 };
 
 }  // namespace shearcell

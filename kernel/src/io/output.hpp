@@ -18,6 +18,24 @@ inline constexpr std::array<const char*, 9> kObservableNames = {
 inline constexpr std::array<const char*, 9> kObservableUnits = {"J", "J", "J", "N m", "N m", "1", "m", "rad", "m"};
 using ObservableRow = std::array<double, 9>;
 
+// Contact partner kinds as the file stores them (/contacts/partner_kind, and their names in
+// the attribute /contacts@partner_kinds, index = the int8 value). The one table of names.
+struct PartnerKindName {
+  PartnerKind kind;
+  const char* name;
+};
+inline constexpr std::array<PartnerKindName, 5> kPartnerKinds = {{{kDisk, "disk"},
+                                                                  {kInnerWall, "inner_wall"},
+                                                                  {kOuterWall, "outer_wall"},
+                                                                  {kInnerBump, "inner_bump"},
+                                                                  {kOuterBump, "outer_bump"}}};
+constexpr bool partner_kinds_in_order() {
+  for (std::size_t k = 0; k < kPartnerKinds.size(); ++k)
+    if (kPartnerKinds[k].kind != static_cast<int>(k)) return false;
+  return true;
+}
+static_assert(partner_kinds_in_order(), "kPartnerKinds[k] must name the PartnerKind of value k");
+
 struct OutputBuffers {
   std::size_t n = 0;  // disks
   std::vector<std::int64_t> snap_step;
@@ -35,7 +53,9 @@ struct RunInfo {
   double compression_start = 0, compression_end = 0, relaxation_end = 0;
 };
 
-// Writes path + ".partial" and renames it to path; throws std::runtime_error on failure.
+// Builds the file in memory, seals it with its checksum and writes it atomically
+// (result_file.hpp): path + ".partial", fsynced, checked, renamed to path. Throws IoError
+// (os_file.hpp) naming the file and the reason; on failure nothing appears under path.
 void write_h5md(const std::string& path, const World& w, const OutputBuffers& out, const RunInfo& info);
 
 }  // namespace shearcell

@@ -52,10 +52,14 @@ void NeighborSearch::reserve(NeighborTable& t) const {
 }
 
 int NeighborSearch::cell_of(double x, double y) const {
-  // Clamped, so a disk that escaped the cell still has a (wrong but safe) cell.
-  const int cx = std::clamp(static_cast<int>((x - origin_) / cell_), 0, nc_ - 1);
-  const int cy = std::clamp(static_cast<int>((y - origin_) / cell_), 0, nc_ - 1);
-  return cy * nc_ + cx;
+  // Clamped, so a disk that escaped the cell still has a (wrong but safe) cell; clamped
+  // before the conversion, which is undefined for NaN and for values beyond int (an unstable
+  // run rebuilds its table before the stepper stops it).
+  auto index = [this](double u) {
+    const double f = (u - origin_) / cell_;
+    return f > 0 ? (f < nc_ - 1 ? static_cast<int>(f) : nc_ - 1) : 0;
+  };
+  return index(y) * nc_ + index(x);
 }
 
 void NeighborSearch::bin(const std::vector<double>& x, const std::vector<double>& y, std::size_t n,

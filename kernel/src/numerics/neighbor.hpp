@@ -5,6 +5,7 @@
 // Tangential-spring history lives beside each entry and is carried over on rebuild;
 // it is allocated only when the contact law keeps history.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -66,7 +67,10 @@ class NeighborSearch {
   void add_disk_motion(double distance) {
     disk_disp_ += distance;
     near_disp_ += distance;
+    max_step_ = std::max(max_step_, distance);
   }
+  // The largest distance a disk has moved in one step (the stepper's tunnelling check).
+  double max_step_motion() const { return max_step_; }
   bool needs_rebuild(const Ring& in, const Ring& out) const;
   bool needs_compaction() const { return uses_near_ && 2 * near_disp_ > near_skin_; }
 
@@ -98,7 +102,7 @@ class NeighborSearch {
   bool keep_history_ = false, walls_ = false;
   std::vector<std::int32_t> cstart_, citems_, bcstart_, bcitems_, tmp_cell_;
   NeighborTable old_;
-  double disk_disp_ = 0, near_disp_ = 0;
+  double disk_disp_ = 0, near_disp_ = 0, max_step_ = 0;
   double in_angle_ = 0, in_radius_ = 0, out_angle_ = 0, out_radius_ = 0;
   long builds_ = 0, compactions_ = 0;
 };

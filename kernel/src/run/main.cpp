@@ -1,4 +1,5 @@
-// shearcell command line: run, validate, bench, export.
+// shearcell command line: run, validate, verify, bench, export, schema.
+#include <csignal>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -8,7 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "io/checkpoint.hpp"
+#include "io/json_reader.hpp"
 #include "io/keys.hpp"
+#include "io/os_file.hpp"
+#include "io/result_file.hpp"
 #include "io/lammps_export.hpp"
 #include "run/bench.hpp"
 #include "run/transplant.hpp"
@@ -21,8 +26,10 @@ namespace {
 const char* kUsage = R"(shearcell - 2-D shear cell DEM (Schoellmann, PRE 59, 889 (1999))
 
 usage:
-  shearcell run CONFIG.json -o OUT.h5 [--resume] [--quiet] [--stop-at T]
+  shearcell run CONFIG.json -o OUT.h5 [--resume | --resume-or-start] [--quiet] [--stop-at T]
   shearcell validate CONFIG.json      print the resolved config and derived t_c, e_n
+  shearcell verify FILE...            check each result (OUT.h5) or checkpoint (OUT.h5.ckpt)
+                                      against its SHA-256
   shearcell bench [--case NAME[,NAME...]|all] [--list] [--steps N] [--repeat K] [--warm T]
                   [--config CONFIG.json | --state RUN.h5 [--frame N]]
   shearcell schema [--yaml | --json | --markdown]   the config keys (default --yaml)
@@ -31,8 +38,9 @@ usage:
 
 run writes OUT.h5 (H5MD, docs/data-format.md) only when the run is complete; it
 checkpoints to OUT.h5.ckpt every output.checkpoint_interval simulated seconds and on
-SIGINT/SIGTERM; --resume continues from the checkpoint. --stop-at T acts as an
-interruption at simulated time T (for tests).
+SIGINT/SIGTERM; --resume continues from the checkpoint, refusing a missing, damaged or
+foreign one; --resume-or-start resumes when the checkpoint is good and otherwise says why and
+starts afresh. --stop-at T acts as an interruption at simulated time T (for tests).
 bench times --steps steps of each named case (--list names them; default: sheared) on
 one thread after preparing the reference cell (or from snapshot N of RUN.h5 with --state),
 --repeat times round-robin, and prints ns per particle-step (thread CPU time).
@@ -41,9 +49,20 @@ as a LAMMPS data file (atom_style sphere, 2-D: disks, then the bumps of the inne
 outer ring as atoms) and/or a LAMMPS text dump (--frame all: every snapshot); --forces
 writes the kernel's force and torque on each disk in that state (id fx fy tz), with the
 run's config changed by --set (e.g. --set contact.normal_law=\"clamp\").
-Exit codes: 0 ok, 1 internal error, 2 invalid input, 3 unstable run, 130 interrupted.
+Exit codes: 0 ok, 1 internal error, 2 invalid input, 3 unstable run, 4 damaged file
+(verify; a damaged checkpoint at --resume), 5 write failed (disk full, ...), 130 interrupted.
 Config keys: docs/config.md.
 )";
+
+// The config file, read and checked; every error names the file.
+Config load(const std::string& path) {
+  const nlohmann::json j = read_json_file(path);  // its errors start with the path
+  try {
+    return parse_config(j);
+  } catch (const ConfigError& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+}
 
 int usage_error(const std::string& m) {
   std::cerr << "shearcell: " << m << "\n(run 'shearcell --help')\n";
@@ -56,6 +75,7 @@ int cmd_run(const std::vector<std::string>& a) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i] == "-o" && i + 1 < a.size()) out = a[++i];
     else if (a[i] == "--resume") o.resume = true;
+    else if (a[i] == "--resume-or-start") o.resume = o.or_start = true;
     else if (a[i] == "--quiet") o.progress = false;
     else if (a[i] == "--stop-at" && i + 1 < a.size()) o.stop_at = std::atof(a[++i].c_str());
     else if (config.empty() && a[i][0] != '-') config = a[i];
@@ -64,13 +84,12 @@ int cmd_run(const std::vector<std::string>& a) {
   if (config.empty()) return usage_error("run: missing CONFIG.json");
   if (out.empty()) return usage_error("run: missing -o OUT.h5");
   o.out_path = out;
-  Simulation sim(load_config(config));
+  Simulation sim(load(config));
   try {
     return sim.run(o);
   } catch (const UnstableError& e) {
-    std::remove((out + ".partial").c_str());
-    std::remove((out + ".ckpt").c_str());
-    std::remove((out + ".ckpt.data").c_str());
+    remove_quietly(out + ".partial");
+    remove_checkpoint(out);
     std::cerr << "shearcell: " << e.what() << "\n";
     return kUnstable;
   }
@@ -78,7 +97,7 @@ int cmd_run(const std::vector<std::string>& a) {
 
 int cmd_validate(const std::vector<std::string>& a) {
   if (a.size() != 1) return usage_error("validate: expected one CONFIG.json");
-  const Config c = load_config(a[0]);
+  const Config c = load(a[0]);
   nlohmann::json j = c.resolved;
   j["derived"] = c.derived;
   std::cout << j.dump(2) << "\n";
@@ -107,6 +126,22 @@ std::vector<std::string> split_names(const std::string& s) {
   return out;
 }
 
+// Exit 0 when every file is a complete, undamaged result; else 4, naming each bad file.
+int cmd_verify(const std::vector<std::string>& a) {
+  if (a.empty()) return usage_error("verify: expected FILE.h5...");
+  int rc = kOk;
+  for (const std::string& f : a) {
+    const std::string why = looks_like_checkpoint(f) ? check_checkpoint_digests(f) : check_result(f);
+    if (why.empty()) {
+      std::cout << f << ": ok\n";
+    } else {
+      std::cerr << "shearcell: " << f << ": " << why << "\n";
+      rc = kDamaged;
+    }
+  }
+  return rc;
+}
+
 int cmd_bench(const std::vector<std::string>& a) {
   BenchOptions o;
   std::string which = "sheared";
@@ -121,9 +156,7 @@ int cmd_bench(const std::vector<std::string>& a) {
       for (const BenchCase& c : bench_cases()) std::printf("%-20s %s\n", c.name.c_str(), c.what.c_str());
       return kOk;
     } else if (a[i] == "--config" && i + 1 < a.size()) {
-      std::ifstream in(a[++i]);
-      if (!in) return usage_error("bench: cannot open " + a[i]);
-      o.base = nlohmann::json::parse(in);
+      o.base = read_json_file(a[++i]);
     } else return usage_error("bench: unexpected argument '" + a[i] + "'");
   }
   if (o.steps < 1) return usage_error("bench: --steps must be >= 1");
@@ -241,6 +274,9 @@ int cmd_export(const std::vector<std::string>& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, reported like a full disk,
+  // instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << kUsage;
@@ -255,6 +291,7 @@ int main(int argc, char** argv) {
   try {
     if (cmd == "run") return cmd_run(args);
     if (cmd == "validate") return cmd_validate(args);
+    if (cmd == "verify") return cmd_verify(args);
     if (cmd == "bench") return cmd_bench(args);
     if (cmd == "schema") return cmd_schema(args);
     if (cmd == "export") return cmd_export(args);
@@ -265,8 +302,17 @@ int main(int argc, char** argv) {
   } catch (const nlohmann::json::exception& e) {
     std::cerr << "shearcell: invalid input: " << e.what() << "\n";
     return kBadInput;
+  } catch (const DamagedFile& e) {
+    std::cerr << "shearcell: damaged file: " << e.what() << "\n";
+    return kDamaged;
+  } catch (const IoError& e) {
+    std::cerr << "shearcell: write failed: " << e.what() << "\n";
+    return kWriteFailed;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "shearcell: error: out of memory\n";
+    return kInternal;
   } catch (const std::exception& e) {
     std::cerr << "shearcell: error: " << e.what() << "\n";
-    return 1;
+    return kInternal;
   }
 }

@@ -4,11 +4,12 @@
 #include <csignal>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
-#include "io/binary_io.hpp"
+#include "io/os_file.hpp"
+
 
 namespace shearcell {
 
@@ -19,14 +20,37 @@ extern "C" void on_signal(int) { g_interrupted = 1; }
 
 long to_step(double t, double dt) { return std::lround(t / dt); }
 
+// No result holds a NaN or an infinity: the stepper checks once per batch of steps, and this
+// covers what was recorded after its last check.
+void check_finite_output(const OutputBuffers& o) {
+  const std::size_t n = std::max<std::size_t>(o.n, 1);
+  auto scan = [&](const std::vector<double>& v, std::size_t per_snap, const char* what) {
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (!std::isfinite(v[k])) {
+        const std::size_t snap = k / per_snap;
+        std::ostringstream m;
+        m << "unstable: snapshot " << snap << " (t = " << (snap < o.snap_time.size() ? o.snap_time[snap] : NAN)
+          << " s) holds a non-finite " << what << " of disk " << (k % per_snap) * n / per_snap
+          << "; no result written (reduce numerics.dt, or check the radii and masses)";
+        throw UnstableError(m.str());
+      }
+  };
+  scan(o.pos, 2 * n, "position");
+  scan(o.vel, 2 * n, "velocity");
+  scan(o.spin, n, "spin");
+  for (std::size_t s = 0; s < o.obs.size(); ++s)
+    for (std::size_t k = 0; k < o.obs[s].size(); ++k)
+      if (!std::isfinite(o.obs[s][k]))
+        throw UnstableError("unstable: observable " + std::string(kObservableNames[k]) + " at t = " +
+                            std::to_string(o.obs_time[s]) + " s is not finite; no result written");
+}
+
 std::string hms(double s) {
   char buf[32];
   const long x = std::lround(std::max(0.0, s));
   std::snprintf(buf, sizeof buf, "%02ld:%02ld:%02ld", x / 3600, (x / 60) % 60, x % 60);
   return buf;
 }
-
-constexpr const char* kMagic = "shearcell-checkpoint-2";
 
 }  // namespace
 
@@ -114,11 +138,31 @@ int Simulation::run(const RunOptions& o) {
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  {
+    const std::string cfg = c.resolved.dump();
+    config_hash_ = Sha256::of(cfg.data(), cfg.size());
+  }
+  bool resumed = false;
   if (o.resume) {
-    read_checkpoint(o.out_path);
-  } else {
-    std::filesystem::remove(o.out_path + ".ckpt");
-    std::filesystem::remove(o.out_path + ".ckpt.data");
+    // The integrator state a checkpoint must hold: what init() would make (Gear: 9 per disk).
+    const std::size_t integ = c.integrator == Integrator::Gear ? 9 * w_.d.n : 0;
+    const CheckpointShape shape =
+        checkpoint_shape(w_, integ, n_end, snaps.size(), static_cast<std::size_t>(n_end / obs_every + 1), git_revision());
+    std::string why;
+    try {
+      read_checkpoint(o.out_path, shape);
+      resumed = true;
+    } catch (const ConfigError& e) {
+      if (!o.or_start) throw;
+      why = e.what();
+    } catch (const DamagedFile& e) {
+      if (!o.or_start) throw;
+      why = e.what();
+    }
+    if (!resumed) std::cerr << "shearcell: not resuming (" << why << "); starting afresh\n";
+  }
+  if (!resumed) {
+    remove_checkpoint(o.out_path);
     out_.snap_step.reserve(snaps.size());
     out_.pos.reserve(snaps.size() * 2 * w_.d.n);
     out_.vel.reserve(snaps.size() * 2 * w_.d.n);
@@ -182,9 +226,9 @@ int Simulation::run(const RunOptions& o) {
       out_.compressed_pos.push_back(w_.d.y[i]);
     }
   RunInfo info{git_revision(), 0.0, s_.compression_end, s_.shear_start};
+  check_finite_output(out_);
   write_h5md(o.out_path, w_, out_, info);
-  std::filesystem::remove(o.out_path + ".ckpt");
-  std::filesystem::remove(o.out_path + ".ckpt.data");
+  remove_checkpoint(o.out_path);
   if (o.progress) {
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     std::fprintf(stderr, "shearcell: done, %ld steps in %.1f s (%.2f ns per particle-step), wrote %s\n",
@@ -193,108 +237,13 @@ int Simulation::run(const RunOptions& o) {
   return kOk;
 }
 
-// Checkpoint = a state file (rewritten atomically) plus an append-only data file holding
-// the snapshots and observables recorded so far; the state file names the data length.
+// Checkpoints: io/checkpoint.hpp.
 void Simulation::write_checkpoint(const std::string& out) {
-  const std::string data = out + ".ckpt.data", state = out + ".ckpt", tmp = out + ".ckpt.tmp";
-  {
-    std::ofstream f(data, std::ios::binary | std::ios::app);
-    BinWriter b(f);
-    const std::size_t N = w_.d.n, S = out_.snap_step.size(), O = out_.obs.size();
-    b.vec(out_.snap_step, flushed_snaps_, S);
-    b.vec(out_.snap_time, flushed_snaps_, S);
-    b.vec(out_.pos, 2 * N * flushed_snaps_, 2 * N * S);
-    b.vec(out_.vel, 2 * N * flushed_snaps_, 2 * N * S);
-    b.vec(out_.spin, N * flushed_snaps_, N * S);
-    const std::size_t c0 = static_cast<std::size_t>(out_.contact_offset[std::min(flushed_snaps_, out_.contact_offset.size() - 1)]);
-    b.vec(out_.contact_offset, std::min(flushed_snaps_ + 1, out_.contact_offset.size()), out_.contact_offset.size());
-    b.vec(out_.contacts, c0, out_.contacts.size());
-    b.vec(out_.obs_step, flushed_obs_, O);
-    b.vec(out_.obs_time, flushed_obs_, O);
-    b.vec(out_.obs, flushed_obs_, O);
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write checkpoint " + data);
-    data_len_ = static_cast<std::uint64_t>(f.tellp());
-    flushed_snaps_ = S;
-    flushed_obs_ = O;
-  }
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    BinWriter b(f);
-    b.str(kMagic);
-    b.str(w_.cfg.resolved.dump());
-    b.pod(data_len_);
-    b.pod(w_.step);
-    const Disks& d = w_.d;
-    for (const auto* v : {&d.x, &d.y, &d.vx, &d.vy, &d.w, &d.ux, &d.uy, &d.uw, &d.fx, &d.fy, &d.tq}) b.vec(*v);
-    for (const Ring* r : {&w_.inner, &w_.outer}) {
-      b.pod(r->radius);
-      b.pod(r->radial_speed);
-      b.pod(r->angle);
-      b.pod(r->omega);
-    }
-    for (const auto* v : {&w_.b.x, &w_.b.y, &w_.b.vx, &w_.b.vy, &w_.b.w}) b.vec(*v);
-    const NeighborTable& t = w_.table;
-    for (const auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout, &t.pass_i, &t.pass_j, &t.pass_k}) b.vec(*v);
-    for (const auto* v : {&t.hist, &t.bhist, &t.win_hist, &t.wout_hist, &t.pass_hist}) b.vec(*v);
-    b.pod(w_.search.bookkeeping());
-    b.vec(stepper_->integrator_state());
-    b.vec(out_.initial_pos);
-    b.vec(out_.compressed_pos);
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write checkpoint " + tmp);
-  }
-  std::filesystem::rename(tmp, state);
+  shearcell::write_checkpoint(out, w_, out_, stepper_->integrator_state(), config_hash_, git_revision(), ckpt_);
 }
 
-void Simulation::read_checkpoint(const std::string& out) {
-  const std::string data = out + ".ckpt.data", state = out + ".ckpt";
-  std::ifstream f(state, std::ios::binary);
-  if (!f) throw ConfigError("--resume: no checkpoint " + state + " (was the run started with -o " + out + "?)");
-  BinReader b(f);
-  if (b.str() != kMagic) throw ConfigError("--resume: " + state + " is not a shearcell checkpoint");
-  if (b.str() != w_.cfg.resolved.dump())
-    throw ConfigError("--resume: the config differs from the one the checkpoint was written with");
-  data_len_ = b.pod<std::uint64_t>();
-  w_.step = b.pod<long>();
-  w_.t = static_cast<double>(w_.step) * w_.dt;
-  Disks& d = w_.d;
-  for (auto* v : {&d.x, &d.y, &d.vx, &d.vy, &d.w, &d.ux, &d.uy, &d.uw, &d.fx, &d.fy, &d.tq}) b.vec(*v);
-  for (Ring* r : {&w_.inner, &w_.outer}) {
-    r->radius = b.pod<double>();
-    r->radial_speed = b.pod<double>();
-    r->angle = b.pod<double>();
-    r->omega = b.pod<double>();
-  }
-  for (auto* v : {&w_.b.x, &w_.b.y, &w_.b.vx, &w_.b.vy, &w_.b.w}) b.vec(*v);
-  NeighborTable& t = w_.table;
-  for (auto* v : {&t.start, &t.nbr, &t.bstart, &t.bnbr, &t.win, &t.wout, &t.pass_i, &t.pass_j, &t.pass_k}) b.vec(*v);
-  for (auto* v : {&t.hist, &t.bhist, &t.win_hist, &t.wout_hist, &t.pass_hist}) b.vec(*v);
-  t.derive_rows();
-  w_.search.restore(b.pod<NeighborSearch::Bookkeeping>());
-  std::vector<double> is;
-  b.vec(is);
-  stepper_->restore_integrator(is);
-  b.vec(out_.initial_pos);
-  b.vec(out_.compressed_pos);
-
-  std::filesystem::resize_file(data, data_len_);  // drop anything written after the checkpoint
-  std::ifstream g(data, std::ios::binary);
-  BinReader r(g);
-  while (static_cast<std::uint64_t>(g.tellg()) < data_len_) {
-    r.vec(out_.snap_step, true);
-    r.vec(out_.snap_time, true);
-    r.vec(out_.pos, true);
-    r.vec(out_.vel, true);
-    r.vec(out_.spin, true);
-    r.vec(out_.contact_offset, true);
-    r.vec(out_.contacts, true);
-    r.vec(out_.obs_step, true);
-    r.vec(out_.obs_time, true);
-    r.vec(out_.obs, true);
-  }
-  flushed_snaps_ = out_.snap_step.size();
-  flushed_obs_ = out_.obs.size();
+void Simulation::read_checkpoint(const std::string& out, const CheckpointShape& shape) {
+  stepper_->restore_integrator(shearcell::read_checkpoint(out, shape, w_, out_, ckpt_));
 }
 
 }  // namespace shearcell

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "io/checkpoint.hpp"
 #include "io/output.hpp"
 #include "run/scene.hpp"
 #include "run/stepper.hpp"
@@ -16,9 +17,21 @@ struct RunOptions {
   bool resume = false;
   double stop_at = -1;  // simulated time at which to act as if interrupted (tests)
   bool progress = true;
+  // With resume: a missing, foreign or damaged checkpoint is reported and the run starts
+  // afresh instead of failing (the workflow's mode).
+  bool or_start = false;
 };
 
-enum ExitCode { kOk = 0, kBadInput = 2, kUnstable = 3, kInterrupted = 130 };
+// Exit codes of the shearcell binary (README.md, docs/faults.md).
+enum ExitCode {
+  kOk = 0,
+  kInternal = 1,     // a bug
+  kBadInput = 2,     // invalid config or command line; a checkpoint of another config
+  kUnstable = 3,     // NaN/inf, an overlap or a displacement beyond its bound
+  kDamaged = 4,      // verify: a file fails its check; --resume: a damaged checkpoint
+  kWriteFailed = 5,  // writing a result or checkpoint failed (disk full, permissions)
+  kInterrupted = 130
+};
 
 class Simulation {
  public:
@@ -42,15 +55,15 @@ class Simulation {
  private:
   void record(bool snapshot, bool observable);
   void write_checkpoint(const std::string& out);
-  void read_checkpoint(const std::string& out);
+  void read_checkpoint(const std::string& out, const CheckpointShape& shape);
 
   World w_;
   Schedule s_;
   std::unique_ptr<Stepper> stepper_;
   OutputBuffers out_;
   Recorder rec_;
-  std::size_t flushed_snaps_ = 0, flushed_obs_ = 0;
-  std::uint64_t data_len_ = 0;
+  CheckpointCursor ckpt_;  // how much of out_ the checkpoint's data file holds (io/checkpoint.hpp)
+  Sha256::Digest config_hash_{};
 };
 
 std::string git_revision();

@@ -11,12 +11,17 @@ namespace shearcell {
 
 namespace {
 
+// The largest distance a disk may move in one step: half the overlap bound. Two disks then
+// close in by at most the bound per step, so a head-on pass through each other (an overlap
+// growing to the sum of the radii) cannot skip the window where the overlap check fires.
+double max_step_motion(const World& w) { return 0.5 * w.cfg.max_overlap_fraction * w.min_radius; }
+
 [[noreturn]] void unstable(const World& w) {
   // Slow path: find the worst disk to name it.
   std::size_t worst = 0;
   double bad = -1;
   for (std::size_t i = 0; i < w.d.n; ++i) {
-    if (!std::isfinite(w.d.x[i] + w.d.y[i] + w.d.vx[i] + w.d.vy[i] + w.d.fx[i] + w.d.fy[i])) {
+    if (!std::isfinite(w.d.x[i] + w.d.y[i] + w.d.vx[i] + w.d.vy[i] + w.d.w[i] + w.d.fx[i] + w.d.fy[i] + w.d.tq[i])) {
       worst = i;
       bad = INFINITY;
       break;
@@ -25,7 +30,19 @@ namespace {
   std::ostringstream m;
   m.precision(6);
   if (bad == INFINITY) {
-    m << "unstable at t = " << w.t << " s: disk " << worst << " has a non-finite position, velocity or force";
+    m << "unstable by t = " << w.t << " s: disk " << worst
+      << " has a non-finite position, velocity, spin, force or torque (reduce numerics.dt, or check the radii and masses)";
+  } else if (w.search.max_step_motion() > max_step_motion(w)) {
+    std::size_t fast = 0;
+    double v2 = 0;
+    for (std::size_t i = 0; i < w.d.n; ++i) {
+      const double s = w.d.vx[i] * w.d.vx[i] + w.d.vy[i] * w.d.vy[i];
+      if (s > v2) v2 = s, fast = i;
+    }
+    m << "unstable by t = " << w.t << " s: a disk moved " << w.search.max_step_motion()
+      << " m in one step, more than half the overlap bound (" << max_step_motion(w)
+      << " m = max_overlap_fraction / 2 of the smallest radius): contacts would be passed through; fastest disk now "
+      << fast << " at " << std::sqrt(v2) << " m/s (reduce numerics.dt or the speeds)";
   } else {
     const NeighborTable& t = w.table;
     double worst_delta = 0;
@@ -101,10 +118,14 @@ class StepperImpl final : public Stepper {
     ++w.step;
     w.t = static_cast<double>(w.step) * w.dt;
   }
+  // Once per batch of steps, outside the inner loop: a NaN or infinity anywhere in the disks'
+  // positions, velocities or spins makes the sum non-finite (and stays: NaN propagates); the
+  // largest one-step motion is kept by the integrators' neighbour bookkeeping.
   static void check_finite(const World& w) {
+    const Disks& d = w.d;
     double s = 0;
-    for (std::size_t i = 0; i < w.d.n; ++i) s += w.d.x[i] + w.d.vx[i];
-    if (!std::isfinite(s)) unstable(w);
+    for (std::size_t i = 0; i < d.n; ++i) s += (d.x[i] + d.y[i]) + (d.vx[i] + d.vy[i]) + d.w[i];
+    if (!std::isfinite(s) || w.search.max_step_motion() > max_step_motion(w)) unstable(w);
   }
   Integ integ_;
 };

@@ -1,0 +1,11 @@
+# libFuzzer targets over the config reader and the checkpoint reader (README.md here).
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SHEARCELL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+add_library(shearcell_fuzz_harness STATIC harness.cpp)
+target_link_libraries(shearcell_fuzz_harness PUBLIC shearcell_core)
+foreach(t config checkpoint)
+  add_executable(fuzz_${t} fuzz_${t}.cpp)
+  target_link_libraries(fuzz_${t} PRIVATE shearcell_fuzz_harness)
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+endforeach()
