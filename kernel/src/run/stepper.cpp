@@ -30,7 +30,7 @@ double max_step_motion(const World& w) { return 0.5 * w.cfg.max_overlap_fraction
   std::ostringstream m;
   m.precision(6);
   if (bad == INFINITY) {
-    m << "unstable by t = " << w.t << " s: disk " << worst
+    m << "unstable at t = " << w.t << " s: disk " << worst
       << " has a non-finite position, velocity, spin, force or torque (reduce numerics.dt, or check the radii and masses)";
   } else if (w.search.max_step_motion() > max_step_motion(w)) {
     std::size_t fast = 0;
@@ -39,7 +39,7 @@ double max_step_motion(const World& w) { return 0.5 * w.cfg.max_overlap_fraction
       const double s = w.d.vx[i] * w.d.vx[i] + w.d.vy[i] * w.d.vy[i];
       if (s > v2) v2 = s, fast = i;
     }
-    m << "unstable by t = " << w.t << " s: a disk moved " << w.search.max_step_motion()
+    m << "unstable at t = " << w.t << " s: a disk moved " << w.search.max_step_motion()
       << " m in one step, more than half the overlap bound (" << max_step_motion(w)
       << " m = max_overlap_fraction / 2 of the smallest radius): contacts would be passed through; fastest disk now "
       << fast << " at " << std::sqrt(v2) << " m/s (reduce numerics.dt or the speeds)";
