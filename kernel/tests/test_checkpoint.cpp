@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 
 #include "io/checkpoint.hpp"
@@ -101,6 +102,7 @@ TEST(Checkpoint, EveryFlippedByteOfTheStateFileIsRefusedByName) {
     ++tried;
   }
   EXPECT_GT(tried, 250);
+  std::cout << tried << " flipped state files refused (" << f.state.size() << " bytes)\n";
   EXPECT_TRUE(slurp(f.out + ".ckpt.data") == f.data) << "a refused resume must not touch the data file";
   f.restore();
   f.resume_is_identical();
@@ -110,7 +112,8 @@ TEST(Checkpoint, EveryFlippedByteAndTruncationOfTheDataFileIsRefusedByName) {
   Fixture f("shearcell_ckpt_flip_data");
   ASSERT_GT(f.data.size(), 1000u);
   Simulation sim(parse_config(small_cell()));
-  for (std::size_t at = 0; at < f.data.size(); at += 61) {
+  int tried = 0;
+  for (std::size_t at = 0; at < f.data.size(); at += 61, ++tried) {
     std::string s = f.data;
     s[at] = static_cast<char>(s[at] ^ 0x10);
     spit(f.out + ".ckpt.data", s);
@@ -123,7 +126,9 @@ TEST(Checkpoint, EveryFlippedByteAndTruncationOfTheDataFileIsRefusedByName) {
     const std::string why = refusal(sim, f.out);
     EXPECT_EQ(why.rfind(f.out + ".ckpt.data: truncated", 0), 0u) << "length " << len << ": " << why;
     EXPECT_EQ(fs::file_size(f.out + ".ckpt.data"), len) << "a refused resume must not pad the file back";
+    ++tried;
   }
+  std::cout << tried << " damaged data files refused (" << f.data.size() << " bytes)\n";
   fs::remove(f.out + ".ckpt.data");
   EXPECT_NE(refusal(sim, f.out).find("No such file"), std::string::npos);
   f.restore();
@@ -205,4 +210,6 @@ TEST(Checkpoint, TheParserSurvivesDamageBehindTheChecksums) {
   }
   EXPECT_GT(parsed, 0);
   EXPECT_GT(refused, 0);
+  std::cout << parsed + refused << " payload flips behind the digests: " << parsed << " parsed within bounds, " << refused
+            << " refused\n";
 }

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <string>
 
@@ -152,6 +153,7 @@ TEST(ResultFile, EveryFlippedByteTruncationAndExtensionIsRefused) {
   EXPECT_NE(check_result((dir / "missing.h5").string()).find("No such file"), std::string::npos);
   EXPECT_NE(check_result(dir.string()).find("directory"), std::string::npos);
   EXPECT_GT(tried, 1000);
+  std::cout << tried + 3 << " damaged results refused (" << good.size() << "-byte file)\n";
   fs::remove_all(dir);
 }
 
