@@ -82,7 +82,3 @@ class Outcome:
     seeds_to_decide: Any = None    # INCONCLUSIVE: seeds per point that would decide it (None: not by seeds)
     projected: Any = None          # INCONCLUSIVE: the verdict those seeds would give if central values hold
     error_source: str = ""         # what the standard errors contain
-
-
-def finite(a) -> np.ndarray:
-    return np.asarray(a, dtype=float)

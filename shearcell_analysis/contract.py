@@ -547,7 +547,6 @@ def write_dataset(ds, path, command):
     numeric variables compressed, a CF `history` attribute (command, `source` revision)
     appended to any the inputs had, byte-identical for equal content."""
     import h5py
-    import xarray as xr  # noqa: F401  (the engine registry)
 
     path = Path(path)
     ds = ds.copy()

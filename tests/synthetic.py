@@ -45,7 +45,6 @@ def write_run(path, time, position, velocity, omega, radius, species, config,
     time = np.asarray(time, float)
     abs_time = time + shear_start
     step = np.round(abs_time / 4e-5).astype(np.int64)
-    n = len(radius)
     walls = config["walls"]
     with h5py.File(path, "w", userblock_size=contract.USERBLOCK) as f:
         f.create_group("h5md").attrs["version"] = np.array([1, 1])

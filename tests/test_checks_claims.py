@@ -76,6 +76,9 @@ def test_bad_claims_file_is_rejected(tmp_path):
                    "quantity: {name: nope}, relation: {type: close}, tolerance_reason: 'because of reasons'}\n")
     with pytest.raises(ValueError, match="unknown quantity"):
         claims.load(bad)
-    bad.write_text(re.sub("tolerance_reason: 'because of reasons'", "", bad.read_text()))
-    with pytest.raises(Exception):
+    # a claim without its tolerance's reason, valid otherwise: refused for that reason alone
+    # (`pytest.raises(Exception)` on the file above passed for the unknown quantity instead)
+    bad.write_text(bad.read_text().replace("name: nope", "name: stopping_time")
+                   .replace(", tolerance_reason: 'because of reasons'", ""))
+    with pytest.raises(ValueError, match=r"claims/0 \(claim x\): 'tolerance_reason' is a required property"):
         claims.load(bad)

@@ -50,9 +50,36 @@ def test_paper_like_world_passes_what_it_was_built_to_pass(paper_like):
     assert internal == []
 
 
-def test_the_collision_restitution_fails_as_the_paper_warns(paper_like):
-    by_id, _, _ = paper_like
+def kernel_derived():
+    """The kernel's own derived values for Table II (`shearcell validate`), None if unbuilt."""
+    kernel = REPO / "build" / "bin" / "shearcell"
+    if not kernel.exists():
+        return None
+    out = subprocess.run([str(kernel), "validate", str(REPO / "examples" / "couette.json")],
+                         capture_output=True, text=True, check=True).stdout
+    return json.loads(out)["derived"]
+
+
+def test_the_collision_restitution_fails_as_the_paper_warns(tmp_path):
+    """Table II's e_n = 0.3 is the small-eta formula; a head-on collision under the paper's law
+    rebounds with 0.48. The world's derived values are the kernel's own when it is built and
+    otherwise the closed-form collision (tests/synthetic_results.head_on), which agree; a world
+    whose collision did follow the formula passes, so the verdict follows the number."""
+    computed = synthetic.derived()["pairs"]["small-small"]
+    assert computed["e_n"] == pytest.approx(0.282, abs=1e-3) and computed["e_n_exact"] == pytest.approx(0.479, abs=1e-3)
+    kernel = kernel_derived()
+    if kernel is not None:
+        for key in ("t_c", "e_n", "t_c_exact", "e_n_exact"):
+            assert kernel["pairs"]["small-small"][key] == pytest.approx(computed[key], rel=1e-6), key
+    world = kernel if kernel is not None else synthetic.derived()
+    by_id, _, _ = check(synthetic.paper_world(tmp_path / "law", derived_values=world))
     assert by_id["table2_restitution_collision"]["verdict"] == "FAIL"
+    assert by_id["table2_restitution_collision"]["value"] == pytest.approx(0.479, abs=1e-3)
+    assert by_id["table2_restitution"]["verdict"] == "PASS"          # the formula's 0.28
+    small_eta = synthetic.derived()
+    small_eta["pairs"]["small-small"]["e_n_exact"] = small_eta["pairs"]["small-small"]["e_n"]
+    by_id, _, _ = check(synthetic.paper_world(tmp_path / "formula", derived_values=small_eta))
+    assert by_id["table2_restitution_collision"]["verdict"] == "PASS"
 
 
 def test_undigitised_experiment_is_not_computable_with_reason(paper_like):

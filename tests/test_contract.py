@@ -1,7 +1,6 @@
 """shearcell_analysis.contract, the one reader of docs/data-format.md: partner kinds from the
 file, the result checksum, the study parameter dim, the NetCDF writer, the stored signs."""
 import hashlib
-import json
 import subprocess
 import sys
 

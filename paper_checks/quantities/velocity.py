@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import quantity
-from .bands import band_mean, band_value, log_linear_fit, ratio, source_profile
+from .bands import band_value, log_linear_fit, ratio, source_profile
 from ..model import NotComputable, ProfilePair, Scalar, Series
 
 
