@@ -2,11 +2,10 @@
 import copy
 
 from conftest import ROOT
-from snakemake.utils import validate
 
-from workflow.lib.plan import build_plan, load_yaml
+from workflow.lib.plan import build_plan, load_yaml, validated
 
-SCHEMA = str(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 KERNEL_SCHEMA = load_yaml(str(ROOT / "workflow" / "schemas" / "kernel.schema.yaml"))
 
 
@@ -27,5 +26,5 @@ def _merge(a, b):
 
 
 def plan_of(cfg):
-    validate(cfg, SCHEMA)
-    return build_plan(cfg, KERNEL_SCHEMA)
+    cfg, written = validated(cfg, SCHEMA)
+    return build_plan(cfg, KERNEL_SCHEMA, written)

@@ -51,3 +51,78 @@ def test_unknown_dotted_key_is_named():
     cfg = merged({"studies": {"outer": {"set": {"walls.outer.omegaa": 0.1}}}})
     with pytest.raises(PlanError, match=r"studies.outer.*omegaa"):
         plan_of(cfg)
+
+
+def _keys(d, prefix=""):
+    out = set()
+    for k, v in d.items():
+        out.add(prefix + k)
+        if isinstance(v, dict):
+            out |= _keys(v, prefix + k + ".")
+    return out
+
+
+def test_run_configs_hold_only_what_the_config_sets():
+    """The kernel fills its own defaults: a run config holds the workflow config's kernel
+    section, the study's overrides and the schedule, never a default copied from the schema."""
+    cfg = merged()
+    written = _keys(cfg["kernel"]) | {"output", "output.snapshots", "output.snapshots.start",
+                                       "output.snapshots.interval", "output.snapshots.count",
+                                       "output.contacts", "protocol.shear_revolutions"}
+    plan = plan_of(merged())
+    for rid, run in plan.runs.items():
+        for study in plan.studies.values():
+            if study.parameter:
+                written |= {k for k in study.parameter["keys"]}
+        extra = {k for k in _keys(run) if not any(k == w or w.startswith(k + ".") for w in written)}
+        set_by_studies = {k for s in merged()["studies"].values() for k in s.get("set", {})}
+        set_by_studies |= {k for s in merged()["studies"].values()
+                           for c in s.get("parameter", {}).get("cases", []) for k in c.get("set", {})}
+        assert extra <= set_by_studies, (rid, extra - set_by_studies)
+    base = plan.runs[point(plan, "base")]
+    for default_only in ("gravity", "density", "height", "scene"):
+        assert default_only not in base
+    assert "checkpoint_interval" not in base["output"] and "skin" not in base["numerics"]
+    assert base["contact"]["k_n"] == 352.1            # set by paper.yaml: kept
+
+
+def test_a_named_run_serves_a_point_only_if_its_schedule_covers_it():
+    """A long study (contacts, 6 revolutions) from a named run on the short schedule must not
+    be served by that short run without contacts."""
+    cfg = merged({"runs": {"plain": {"schedule": "short", "set": {}}},
+                  "studies": {"longer": {"figures": [], "from": "plain", "schedule": "long"}}})
+    plan = plan_of(cfg)
+    rid = point(plan, "longer")
+    assert rid != point(plan, "base")
+    assert plan.runs[rid]["output"]["contacts"] is True
+    assert plan.runs[rid]["protocol"]["shear_revolutions"] == 6
+    # the other way round is still shared: a short point from the long reference run
+    assert point(plan, "phi", 0.811) == point(plan, "reference")
+
+
+def test_schedule_covers():
+    from workflow.lib.plan import schedule_covers
+    long = {"shear_revolutions": 6, "snapshots": {"start": 62.8, "interval": 0.1, "count": 3000}, "contacts": True}
+    short = {"shear_revolutions": 2, "snapshots": {"start": 62.8, "interval": 0.2, "count": 300}, "contacts": False}
+    assert schedule_covers(long, short) and not schedule_covers(short, long)
+    assert not schedule_covers(long, {**short, "shear_revolutions": 7})
+    off_grid = {**short, "snapshots": {"start": 62.85, "interval": 0.2, "count": 300}}
+    assert not schedule_covers(long, off_grid)
+    finer = {**short, "snapshots": {"start": 62.8, "interval": 0.05, "count": 10}}
+    assert not schedule_covers(long, finer)
+    too_late = {**short, "snapshots": {"start": 62.8, "interval": 0.2, "count": 1600}}
+    assert not schedule_covers(long, too_late)
+
+
+def test_a_misspelt_study_name_is_refused_by_name():
+    cfg = merged({"studies": {"reversd": {"set": {"walls.inner.omega": -1.0}}}})
+    with pytest.raises(PlanError, match=r"studies\.reversd: unknown study"):
+        plan_of(cfg)
+    # a study the overlay defines completely is a new study
+    plan = plan_of(merged({"studies": {"mine": {"figures": [], "from": "base", "set": {"seed": 7}}}}))
+    assert plan.runs[point(plan, "mine")]["seed"] == 7
+
+
+def test_figure_numbers_beyond_the_paper_are_allowed():
+    plan = plan_of(merged({"studies": {"base": {"figures": [4, 22]}}}))
+    assert plan.figures[22] == ["base"]

@@ -41,3 +41,31 @@ def test_bad_value_is_refused(workdir):
 
 def test_bad_study_key_is_refused(workdir):
     _refused(workdir, {"studies": {"mu": {"parameter": {"keys": ["contact.mu_dsk"]}}}}, "studies.mu", "mu_dsk")
+
+
+def test_misspelt_study_name_is_refused(workdir):
+    # an overlay that misspells `reversed` once made a new study, quietly, with the defaults
+    _refused(workdir, {"studies": {"reversd": {"set": {"walls.inner.omega": -1.0}}}},
+             "studies.reversd: unknown study")
+
+
+def test_figure_without_a_script_is_refused_with_its_study(workdir):
+    _refused(workdir, {"studies": {"base": {"figures": [4, 22]}}}, "studies.base.figures: Fig. 22 has no script")
+
+
+def test_unknown_targets_are_refused_by_name(workdir):
+    for target in ("results/studies/mu_botom.nc", "results/figures/fig23.png", "results/reduced/0123456789ab.nc"):
+        res = snakemake([target, "-n", "--cores", "1"], workdir, timeout=300)
+        assert res.returncode != 0 and target in res.stdout + res.stderr, (res.stdout + res.stderr)[-2000:]
+
+
+def test_lint_leaves_only_the_software_environment(workdir):
+    """`snakemake --lint`: the one lint left asks for a conda environment or container per
+    rule, which this project does not have (its software is Debian's, install.sh; the
+    Snakefile header and docs/workflow.md say why). Any other lint fails this test."""
+    import json
+    res = snakemake(["--lint", "json"], workdir, timeout=300)
+    report = json.loads(res.stdout)
+    assert report["snakefiles"] == []
+    titles = {lint["title"] for rule in report["rules"] for lint in rule["lints"]}
+    assert titles == {"Specify a conda environment or container for each rule."}, titles

@@ -1,12 +1,15 @@
 # Stage 5: the paper's claims (paper_checks/claims.yaml) judged against results/ -> checks.{json,md}.
 # The checker reads every study the config defines; a study a config leaves out (the smoke
 # config) makes its claims NOT COMPUTABLE rather than breaking the DAG.
-# The checker's code and claims are inputs: editing a claim or a tolerance reruns the checks.
+# The checker's code, claims and data are inputs: editing a claim or a tolerance reruns the
+# checks (its READMEs do not). Every output is written under a temporary name and renamed.
 CHECKS_SOURCES = sorted(f for f in glob("paper_checks/**/*", recursive=True)
-                        if Path(f).is_file() and "__pycache__" not in f)
+                        if Path(f).is_file() and "__pycache__" not in f and not f.endswith(".md"))
 
 
 rule checks_stop_config:
+    input:
+        code="paper_checks/stop_scene.py",
     output:
         "results/checks/bottom_stop/config.json",
     log:
@@ -17,7 +20,8 @@ rule checks_stop_config:
         mem_mb=100,
         runtime=1,
     shell:
-        "{params.python} -m paper_checks.stop_scene {output} > {log} 2>&1"
+        "{params.python} -m paper_checks.stop_scene {output}.partial > {log} 2>&1"
+        " && mv {output}.partial {output}"
 
 
 rule checks_stop_run:
@@ -40,8 +44,9 @@ rule checks_stop_run:
 rule checks:
     input:
         studies=expand("results/studies/{study}.nc", study=STUDY_NAMES),
-        stop_run="results/checks/bottom_stop/run.h5",
+        stop_run=STOP_RUN,
         code=CHECKS_SOURCES,
+        damage=damage_log(STOP_RUN),
     output:
         json="results/checks.json",
         md="results/checks.md",
@@ -54,4 +59,6 @@ rule checks:
         mem_mb=1000,
         runtime=10,
     shell:
-        "{params.python} -m paper_checks --results results --out {output.json} --md {output.md} > {log} 2>&1"
+        "{params.python} -m paper_checks --results results --out {output.json}.partial"
+        " --md {output.md}.partial > {log} 2>&1"
+        " && mv {output.json}.partial {output.json} && mv {output.md}.partial {output.md}"

@@ -1,21 +1,57 @@
 # Planning (config -> runs and study points) and the input functions of every rule.
 import json
+import re
 import sys
 from glob import glob
 from pathlib import Path
 
 sys.path.insert(0, str(Path(workflow.basedir).parent))
-from workflow.lib.plan import PlanError, build_plan, load_yaml  # noqa: E402
+from workflow.lib.plan import PlanError, build_plan, load_yaml, validated  # noqa: E402
 
+SCHEMAS = Path(workflow.basedir) / "schemas"
+# The workflow's own defaults are filled in; the kernel section stays as written (the kernel
+# fills its defaults itself), and the studies as written let a misspelt study name be refused.
+config, WRITTEN = validated(config, SCHEMAS / "config.schema.yaml")
 KERNEL_BIN = config["kernel_bin"]
-KERNEL_SCHEMA = load_yaml(str(Path(workflow.basedir) / "schemas" / "kernel.schema.yaml"))
+KERNEL_SCHEMA = load_yaml(str(SCHEMAS / "kernel.schema.yaml"))
 try:
-    PLAN = build_plan(config, KERNEL_SCHEMA)
+    PLAN = build_plan(config, KERNEL_SCHEMA, WRITTEN)
 except PlanError as err:
     raise WorkflowError(f"config: {err}") from None
 
 RUN_IDS = sorted(PLAN.runs)
 STUDY_NAMES = sorted(PLAN.studies)
+STOP_RUN = "results/checks/bottom_stop/run.h5"
+RESULT_FILES = [f"results/runs/{rid}/run.h5" for rid in RUN_IDS] + [STOP_RUN]
+
+
+def _set_aside_damaged_results():
+    """A result that fails its checksum is moved to <file>.damaged and logged in damage.log
+    beside it, an input of the job that reads it: the DAG simulates it again and remakes what
+    depends on it (workflow/lib/integrity.py, docs/workflow.md "Faults"). Only in the main
+    process, and not in a dry run, which says what a run would do instead."""
+    from snakemake.common import Mode
+    from snakemake.logging import logger
+    from workflow.lib import integrity
+
+    if workflow.mode != Mode.default:
+        return
+    for path, problem in integrity.damaged(RESULT_FILES).items():
+        if getattr(logger, "dryrun", False):
+            logger.warning(f"{problem}\n  a run without -n moves it to {path}.damaged and simulates it again")
+        else:
+            moved = integrity.set_aside(path, problem)
+            logger.warning(f"{problem}\n  moved to {moved}: it is simulated again")
+
+
+_set_aside_damaged_results()
+
+
+def damage_log(path):
+    """[the damage log of a result file] if one was written, else []: an input of the job
+    that reads the file, so that a damaged file is remade (workflow/lib/integrity.py)."""
+    log = str(Path(path).with_name("damage.log"))
+    return [log] if Path(log).exists() else []
 
 
 def _figure_scripts():
@@ -26,17 +62,36 @@ def _figure_scripts():
 
 
 FIGURE_SCRIPTS = _figure_scripts()
-_missing = sorted(set(PLAN.figures) - set(FIGURE_SCRIPTS))
-if _missing:
-    raise WorkflowError(f"config: studies name figures without a script in figures/: {_missing}")
+for _name, _study in PLAN.studies.items():
+    for _n in _study.figures:
+        if int(_n) not in FIGURE_SCRIPTS:
+            raise WorkflowError(f"config: studies.{_name}.figures: Fig. {_n} has no script "
+                                f"figures/fig{int(_n):02d}_<name>.py (scripts: {sorted(FIGURE_SCRIPTS)})")
 FIGURES = sorted(PLAN.figures)
 FIGURE_FILES = expand("results/figures/fig{n:02d}.{ext}", n=FIGURES, ext=["pdf", "png"])
 
 
+def _alternatives(names):
+    return "|".join(re.escape(str(n)) for n in names) or "(?!)"
+
+
+# Only what the plan knows: a target naming another study, figure or run is refused by name
+# ("No rule to produce results/studies/mu_botom.nc") instead of failing inside a rule.
+wildcard_constraints:
+    study=_alternatives(STUDY_NAMES),
+    n=_alternatives(f"{n:02d}" for n in FIGURES),
+    run_id=_alternatives(RUN_IDS),
+
+
 def kernel_sources():
-    """The build's inputs: a kernel edit rebuilds it (and, by mtime, reruns the simulations)."""
-    files = [f for f in glob("kernel/**/*", recursive=True) if Path(f).is_file()]
-    return sorted(files) + [f for f in ["CMakeLists.txt"] if Path(f).exists()]
+    """What the `shearcell` binary is built from, and so what can change a result: a change
+    here rebuilds the kernel and, by mtime, reruns every simulation. The kernel's unit tests
+    (kernel/tests/, their own CMakeLists.txt), its fuzzers (kernel/fuzz/) and the folder
+    READMEs are not compiled into the binary and rerun nothing (tests/test_rerun_triggers.py)."""
+    files = [f for f in glob("kernel/src/**/*", recursive=True)
+             if Path(f).is_file() and not f.endswith(".md")]
+    build = ["CMakeLists.txt"] + glob("cmake/*.cmake")
+    return sorted(files) + sorted(f for f in build if Path(f).exists())
 
 
 def analysis_sources():

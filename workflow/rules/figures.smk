@@ -16,8 +16,6 @@ rule figure:
         stem=lambda wildcards, output: output.pdf[: -len(".pdf")],
     log:
         "logs/figures/fig{n}.log",
-    wildcard_constraints:
-        n=r"\d\d",
     threads: 1
     resources:
         mem_mb=2000,

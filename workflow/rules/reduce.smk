@@ -5,6 +5,7 @@ rule reduce_run:
     input:
         run="results/runs/{run_id}/run.h5",
         code=analysis_sources(),
+        damage=lambda wildcards: damage_log(f"results/runs/{wildcards.run_id}/run.h5"),
     output:
         "results/reduced/{run_id}.nc",
     params:

@@ -25,10 +25,14 @@ rule simulate:
         "logs/simulate/{run_id}.log",
     benchmark:
         "results/benchmarks/simulate/{run_id}.tsv"
+    params:
+        # not an input: editing how a run is started (or resumed) changes no result
+        script="workflow/scripts/simulate.sh",
     threads: 1
     resources:
         mem_mb=config["resources"]["simulate_mem_mb"],
         runtime=run_runtime,
     shell:
-        # The kernel's progress lines (stderr) are the log; stdout too, in case it says more.
-        "{input.kernel} run {input.config} -o {output} > {log} 2>&1"
+        # Resumes from the run's checkpoint when it can (simulate.sh). The kernel's progress
+        # lines (stderr) are the log; stdout too, in case it says more.
+        "bash {params.script} {input.kernel} {input.config} {output} > {log} 2>&1"

@@ -49,7 +49,7 @@ definitions:
     additionalProperties: false
     description: one study of the paper (a figure's runs)
     properties:
-      figures: {type: array, items: {type: integer, minimum: 1, maximum: 21}, description: "paper figures drawn from this study", default: []}
+      figures: {type: array, items: {type: integer, minimum: 1}, description: "figures drawn from this study (figures/figNN_*.py; any number with a script, beyond the paper's 21 too)", default: []}
       description: {type: string, description: "what the study varies, in words", default: ""}
       from: {type: string, description: "named run (key of runs) whose parameters the study starts from", default: base}
       schedule: {type: [string, "null"], description: "schedule name; null: the named run's", default: null}

@@ -1,5 +1,6 @@
 """Snakemake script: write results/index.md."""
 import json
+import os
 from pathlib import Path
 
 import _repo  # noqa: F401 (puts the repository root on sys.path)
@@ -10,5 +11,8 @@ sm = snakemake  # noqa: F821
 benchmarks = {Path(p).stem: p for p in sm.input.benchmarks}
 text = render(json.loads(sm.params.figures), dict(sm.params.studies), Path(sm.input.checks).read_text(),
               benchmarks, sm.params.profile, git_revision())
-Path(sm.output[0]).write_text(text)
+out = Path(sm.output[0])
+tmp = out.with_name(out.name + ".partial")
+tmp.write_text(text)
+os.replace(tmp, out)
 Path(sm.log[0]).write_text(f"wrote {sm.output[0]} ({len(text)} characters)\n")
