@@ -86,7 +86,8 @@ def integer_keys(schema):
     def walk(node):
         if isinstance(node, dict):
             for name, sub in node.get("properties", {}).items():
-                if isinstance(sub, dict) and sub.get("type") == "integer":
+                kind = sub.get("type") if isinstance(sub, dict) else None
+                if kind == "integer" or (isinstance(kind, list) and "integer" in kind):
                     found.add(name)
             for v in node.values():
                 walk(v)
