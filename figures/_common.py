@@ -20,7 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from shearcell_analysis import contract  # noqa: E402
 from shearcell_analysis.contract import config_of, walls_of  # noqa: E402 (for the scripts)
 
-__all__ = ["R_LABEL", "REST_FLOOR", "config_of", "walls_of", "parse", "save", "label", "param_dim", "positive",
+__all__ = ["R_LABEL", "REST_FLOOR", "contract", "config_of", "walls_of", "parse", "save", "label", "param_dim", "positive",
            "profile_lines", "profile_figure", "disks", "rings"]
 
 R_LABEL = r"$r = (r' - R_{\rm in}) / d_{\rm small}$"

@@ -340,6 +340,24 @@ def _read_run(f, path, lazy=False):
     return run
 
 
+def read_parameters(path, verify=True):
+    """(config, derived) of a run file: /parameters@config (resolved, every default filled in)
+    and /parameters@derived, without reading the snapshots."""
+    import h5py
+
+    path = str(path)
+    if verify:
+        verify_result(path)
+    try:
+        with h5py.File(path, "r") as f:
+            attrs = _need(f, PARAMETERS, path).attrs
+            config = json.loads(_attr_text(attrs["config"]))
+            derived = json.loads(_attr_text(attrs["derived"])) if "derived" in attrs else {}
+    except (OSError, KeyError, json.JSONDecodeError) as e:
+        raise ContractError(f"{path}: {type(e).__name__}: {e}") from None
+    return config, derived
+
+
 def read_velocities(path, verify=True):
     """(t [T] s from the first snapshot, velocity [T, N, 2], resolved config) of a run file:
     the few elements a particles-scene check needs, without the couette geometry."""

@@ -187,3 +187,9 @@ def test_no_other_module_opens_contract_files():
     for folder in ("shearcell_analysis", "paper_checks"):
         for path in (ROOT / folder).rglob("*.py"):
             assert "kind == 0" not in path.read_text() and "kind] == 0" not in path.read_text(), path
+
+
+def test_read_parameters(tmp_path):
+    path = small_run(tmp_path / "run.h5")
+    config, derived = contract.read_parameters(path)
+    assert config == base_config() and "t_c" in derived

@@ -143,3 +143,34 @@ def test_a_checkpoint_of_another_config_is_refused_and_the_run_starts_afresh(tmp
     fresh = tmp_path / "fresh.h5"
     subprocess.run([str(KERNEL), "run", str(cfg), "-o", str(fresh), "--quiet"], check=True, capture_output=True)
     assert out.read_bytes() == fresh.read_bytes()
+
+
+def kernel_proves_checkpoints():
+    """The kernel of docs/data-format.md section 4 (checkpoints that prove themselves; it also
+    has `shearcell verify`)."""
+    if not KERNEL.exists():
+        return False
+    return "verify" in subprocess.run([str(KERNEL), "--help"], capture_output=True, text=True).stdout
+
+
+@pytest.mark.skipif(not kernel_proves_checkpoints(), reason="needs a kernel that checks its checkpoints")
+def test_a_damaged_checkpoint_is_refused_and_the_run_starts_afresh(tmp_path):
+    """A truncated checkpoint data file once resumed with zeroed coordinates; the kernel now
+    refuses it (exit 4) and simulate.sh starts afresh: the result is the uninterrupted run's."""
+    import hashlib
+    work = prepared(tmp_path / "w", KERNEL)
+    res = snakemake([*args(KERNEL), "--until", "run_config"], work)
+    assert res.returncode == 0, res.stderr[-2000:]
+    (cfg,) = work.glob("results/runs/*/config.json")
+    out = cfg.with_name("run.h5")
+    subprocess.run([str(KERNEL), "run", str(cfg), "-o", str(out), "--stop-at", "2.0", "--quiet"], capture_output=True)
+    data = out.with_name("run.h5.ckpt.data")
+    data.write_bytes(data.read_bytes()[: data.stat().st_size // 2])
+    out.with_name("run.h5.ckpt.kernel").write_text(hashlib.sha256(KERNEL.read_bytes()).hexdigest() + "\n")
+    res = snakemake(args(KERNEL), work)
+    assert res.returncode == 0, res.stderr[-2000:]
+    log = (work / "logs/simulate" / f"{cfg.parent.name}.log").read_text()
+    assert "refused" in log and "exit 4" in log and "starting afresh" in log, log[-2000:]
+    fresh = tmp_path / "fresh.h5"
+    subprocess.run([str(KERNEL), "run", str(cfg), "-o", str(fresh), "--quiet"], check=True, capture_output=True)
+    assert out.read_bytes() == fresh.read_bytes()
