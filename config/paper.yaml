@@ -8,6 +8,15 @@
 # the reference run, whose first two revolutions are the same trajectory as a short run's.
 profile: paper
 
+# Seeds (docs/statistics.md): every study point is an ensemble of `seeds` runs that differ only
+# in the kernel seed (species order on the lattice, initial velocities), seeds kernel.seed +
+# seed_offset + k; a study may set its own `seeds`. A second full run with another seed_offset
+# (e.g. --config seed_offset=100) draws another seed set.
+# 4 seeds per 2-revolution point, 3 for the 6-revolution reference and reversed runs (which
+# average 5 revolutions and cost 2.7 short runs each): README "Seeds behind the verdicts".
+seeds: 4
+seed_offset: 0
+
 # Table II. The default fill.phi = 0.811 with the "paper" definition gives Table II's 2911
 # disks and makes the phi study's 0.811 point the reference run itself.
 kernel:
@@ -104,6 +113,7 @@ studies:
     figures: [1, 2, 3, 9, 10, 11, 12, 13, 14, 17, 19, 20, 21]
     description: "the reference run (mu_bottom = 2e-5), 6 revolutions with contacts"
     from: reference
+    seeds: 3
   phi:
     figures: [15, 16]
     description: "packing fraction (paper definition: disk count scaled from 2911 at 0.811); mu_bottom = 2e-5"
@@ -125,6 +135,7 @@ studies:
     figures: [20]
     description: "inner ring turning clockwise (Fig. 20d), reference otherwise, 6 revolutions with contacts"
     from: reference
+    seeds: 3
     set: {walls.inner.omega: -0.1}
 
 # The paper's averaging (Sec. III-V); times are after the start of shear.
@@ -133,6 +144,9 @@ reduce:
   fabric: {start: 62.8, end: null, spacing: 0.2}
   forces: {start: 62.8, end: 122.8, spacing: 0.1}
   steady: {start: 62.8, end: null, spacing: 0.2}
+  # vt_mean_far: v_t over every revolution after the first, i.e. revolutions 2-6 (1500
+  # snapshots) of the reference run, for its far field (issue #9); = vt_mean for 2-revolution runs
+  far_field: {start: 62.8, end: null, spacing: 0.2}
   steady_blocks: 5
   error_blocks: 10
   profile_positions: 50

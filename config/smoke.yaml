@@ -16,7 +16,15 @@ schedules:
   short: {shear_revolutions: 1.5, snapshots: {start: 6.28, interval: 0.1, count: 30}, contacts: false}
   long: {shear_revolutions: 3, snapshots: {start: 6.28, interval: 0.05, count: 240}, contacts: true}
 
+# one seed, and two where a multi-point and a single-run study exercise the seed machinery
+seeds: 1
 studies:
+  mu:
+    seeds: 2
+  reference:
+    seeds: 2
+  reversed:
+    seeds: 1
   outer:
     set: {walls.outer.omega: 1.0}
   reversed:
@@ -27,6 +35,7 @@ reduce:
   fabric: {start: 6.28, end: null, spacing: 0.1}
   forces: {start: 6.28, end: 9.28, spacing: 0.05}
   steady: {start: 6.28, end: null, spacing: 0.1}
+  far_field: {start: 6.28, end: null, spacing: 0.1}
   steady_blocks: 3
   error_blocks: 5
   profile_positions: 25

@@ -72,12 +72,53 @@ def positive(y):
     return np.where(y > REST_FLOOR, y, np.nan)
 
 
+def seeds_of(ds, select=None):
+    """Seeds behind a study point (docs/data-format.md §3; 1 for a file without seeds)."""
+    if "seed_count" not in ds:
+        return 1
+    sc = ds["seed_count"]
+    if select:
+        sc = sc.sel(select)
+    return int(np.min(sc.values))
+
+
+def seeds_label(ds, select=None):
+    n = seeds_of(ds, select)
+    return f"{n} seed{'s' if n != 1 else ''}"
+
+
+def band(ax, x, y, err, semilog=False, color=None, alpha=0.25):
+    """The uncertainty band y ± err (one standard error: seed spread and time blocks,
+    docs/statistics.md) behind a curve; nothing where err is missing."""
+    if err is None:
+        return
+    y, err = np.asarray(y, float), np.asarray(err, float)
+    lo, hi = y - err, y + err
+    if semilog:
+        lo, hi = np.where(lo > REST_FLOOR, lo, REST_FLOOR), positive(hi)
+    ok = np.isfinite(lo) & np.isfinite(hi)
+    if ok.any():
+        ax.fill_between(np.asarray(x, float), np.where(ok, lo, np.nan), np.where(ok, hi, np.nan),
+                        color=color, alpha=alpha, lw=0)
+
+
+def _err_of(ds, var, select=None):
+    name = f"{var}_err"
+    if name not in ds:
+        return None
+    e = ds[name]
+    return (e.sel(select) if select else e).values
+
+
 def profile_lines(ax, ds, var, values=None, semilog=False, fmt="{:g}", **kw):
-    """One line of ds[var] vs r per parameter value (or one line for a single run)."""
+    """One line of ds[var] vs r per parameter value (or one line for a single run), each with
+    its band of ± one standard error where the file has `<var>_err`."""
     dim = param_dim(ds)
     if dim is None:
         y = ds[var].values
-        ax.plot(ds["r"], positive(y) if semilog else y, "o-", ms=3, **kw)
+        (line,) = ax.plot(ds["r"], positive(y) if semilog else y, "o-", ms=3, label=seeds_label(ds), **kw)
+        band(ax, ds["r"], y, _err_of(ds, var), semilog, line.get_color())
+        ax.legend(fontsize=8)
     else:
         for v in ds[dim].values:
             if values is not None and not np.any(np.isclose(v, values)):
@@ -85,8 +126,10 @@ def profile_lines(ax, ds, var, values=None, semilog=False, fmt="{:g}", **kw):
             y = ds[var].sel({dim: v}).values
             shown = positive(y) if semilog else y
             at_rest = semilog and not np.isfinite(shown).any()
-            ax.plot(ds["r"], shown, "o-", ms=3,
-                    label=f"{dim} = {fmt.format(v)}" + (f" (at rest: all < {REST_FLOOR:g})" if at_rest else ""), **kw)
+            (line,) = ax.plot(ds["r"], shown, "o-", ms=3,
+                              label=f"{dim} = {fmt.format(v)} ({seeds_label(ds, {dim: v})})"
+                              + (f" (at rest: all < {REST_FLOOR:g})" if at_rest else ""), **kw)
+            band(ax, ds["r"], y, _err_of(ds, var, {dim: v}), semilog, line.get_color())
         ax.legend(fontsize=8)
     if semilog:
         ax.set_yscale("log")
@@ -102,6 +145,9 @@ def profile_figure(ds, var, stem, semilog=False, values=None, title=None, note=N
         ax.set_title(title, fontsize=10)
     if note:
         ax.text(0.98, 0.97, note, transform=ax.transAxes, ha="right", va="top", fontsize=7, color="0.4")
+    if f"{var}_err" in ds:
+        ax.text(0.01, 0.01, "bands: ± 1 standard error (seed spread and time blocks)", transform=ax.transAxes,
+                ha="left", va="bottom", fontsize=6, color="0.4")
     save(fig, stem)
 
 

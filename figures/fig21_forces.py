@@ -1,7 +1,7 @@
 """Fig. 21: distribution of normalised normal contact forces p(f/<f>), log bins, linear and semilog, with exp(-0.6x) and exp(-1.05x) and the fitted tail."""
 import matplotlib.pyplot as plt
 import numpy as np
-from _common import contract, parse, save
+from _common import _err_of, contract, parse, save, seeds_label
 
 studies, options, out = parse(__doc__)
 ds = studies["reference"]
@@ -14,7 +14,9 @@ x0 = ds["force_pdf"].attrs.get("tail_from", 1.0)
 fig, axes = plt.subplots(1, 2, figsize=(9, 3.8), constrained_layout=True)
 xx = np.linspace(0, np.nanmax(x[p > 0]) if (p > 0).any() else 5, 200)
 for ax, semilog in zip(axes, (False, True)):
-    ax.plot(x, np.where(p > 0, p, np.nan), "o", ms=4, label="simulation")
+    pe = _err_of(ds, "force_pdf")
+    ax.errorbar(x, np.where(p > 0, p, np.nan), yerr=pe, fmt="o", ms=4, capsize=2,
+                label=f"simulation ± 1 SE ({seeds_label(ds)})")
     for k, ls in ((0.6, "--"), (1.05, ":")):
         ax.plot(xx, np.exp(-k * xx), ls, color="0.4", label=f"exp(-{k:g} x)")
     tail = xx >= x0

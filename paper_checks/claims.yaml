@@ -128,11 +128,13 @@ claims:
     claim: 3
     figure: 9b
     paper: "In the outer region v_t is comparable to the noise level (the semilog plots' far-field points lie at 10⁻⁴ … 10⁻⁵)"
-    quantity: {name: vt_far_field_level, args: {src: {study: reference}, r_range: [10.0, 18.0]}}
+    quantity: {name: vt_far_field_level, args: {src: {study: reference}, r_range: [10.0, 18.0], var: vt_mean_far}}
     relation: {type: at_most, bound: 1.0e-4}
     tolerance_reason: >-
       The upper end of the far-field level the digest reads off Figs. 5, 8, 9b (the OCR gives no
-      number); median |v_t| over r ∈ [10, 18], with the standard error of that median.
+      number); median |v_t| over r ∈ [10, 18], with the standard error of that median. The
+      profile is vt_mean_far: revolutions 2-6 (1500 snapshots, as the paper's fabric average),
+      since revolution 2 alone leaves the far field's ~1e-4 in its own noise (issue #9).
     note: "The 10⁻⁴ … 10⁻⁵ is read from the plots' log axes in DIGEST §5.3, not stated in the text."
 
   # ---- 4. Friction coefficient μ ------------------------------------------------------------

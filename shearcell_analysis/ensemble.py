@@ -91,7 +91,8 @@ import xarray as xr  # noqa: E402
 # observables) is one run's: the study keeps the first seed's.
 POINT_DIMS = {"r", "r_phi", "block", "ring", "angle", "r_pdf", "f_bin", "bin_vt", "bin_vr", "bin_spin"}
 # Per-run standard errors from time blocks: the floor of their variable's combined error.
-BLOCK_ERRORS = {"vt_mean": "vt_mean_err", "vr_mean": "vr_mean_err", "spin_mean": "spin_mean_err"}
+BLOCK_ERRORS = {"vt_mean": "vt_mean_err", "vr_mean": "vr_mean_err", "spin_mean": "spin_mean_err",
+                "vt_mean_far": "vt_mean_far_err"}
 # Counts add up over seeds instead of averaging.
 COUNTS = {"samples", "pdf_count", "fabric_count"}
 PDF_BINS = ("bin_vt", "bin_vr", "bin_spin")

@@ -15,6 +15,7 @@ PAPER_SETTINGS = {
     "fabric": {"start": 62.8, "end": None, "spacing": 0.2},
     "forces": {"start": 62.8, "end": 122.8, "spacing": 0.1},
     "steady": {"start": 62.8, "end": None, "spacing": 0.2},
+    "far_field": {"start": 62.8, "end": None, "spacing": 0.2},
     "steady_blocks": 5, "error_blocks": 10,
     "profile_positions": 50, "profile_window": 1.5e-3,
     "pdf_r": [1, 4, 10], "pdf_width": 0.5, "pdf_bins": 60,
@@ -51,9 +52,22 @@ def _kinematic_vars(run, s, ds):
     ds["vr_rms"] = _var("r", s_vr, "1", "rms of v_r", cell_methods=cr)
     ds["spin_rms"] = _var("r", s_s, "1", "rms of s", cell_methods=cr)
     ds["samples"] = _var("r", count, "1", "disk-snapshot samples in each window")
-    blocks, _ = profiles.block_means(r, vt, centres, width / 2, s["error_blocks"])
-    ds["vt_mean_err"] = _var("r", profiles.block_error(blocks), "1",
-                             f"standard error of vt_mean from {s['error_blocks']} blocks of snapshots")
+    for name, v in (("vt", vt), ("vr", vr), ("spin", spin)):
+        blocks, _ = profiles.block_means(r, v, centres, width / 2, s["error_blocks"])
+        ds[f"{name}_mean_err"] = _var("r", profiles.block_error(blocks), "1",
+                                      f"standard error of {name}_mean from {s['error_blocks']} blocks of snapshots")
+
+    # the same profile over the far-field window: every revolution after the first, so the
+    # 6-revolution runs average revolutions 2-6 (1500 snapshots), where the far field's v_t
+    # (~1e-4 of the wall speed) needs them; for a 2-revolution run it equals vt_mean
+    fidx = select(run.time, s["far_field"], "far_field")
+    rf, vtf, _, _ = normalised(run, fidx)
+    (m_f,), _, _ = profiles.window_stats(rf, [vtf], centres, width / 2)
+    ds["vt_mean_far"] = _var("r", m_f, "1", "mean tangential velocity v_t / (omega R), far-field window",
+                             cell_methods=cm, snapshots=int(fidx.size))
+    fblocks, _ = profiles.block_means(rf, vtf, centres, width / 2, s["error_blocks"])
+    ds["vt_mean_far_err"] = _var("r", profiles.block_error(fblocks), "1",
+                                 f"standard error of vt_mean_far from {s['error_blocks']} blocks of snapshots")
 
     sidx = select(run.time, s["steady"], "steady")
     rs_, vts, _, _ = normalised(run, sidx)

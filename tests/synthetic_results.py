@@ -148,6 +148,8 @@ def reduced_run(amplitude=0.5, decay=1.0, floor=1e-5, spin_amp=0.3, layered=True
     ds["vr_rms"] = _attrs(xr.DataArray(0.7 * rms, dims="r"), "1", "rms of v_r")
     ds["spin_rms"] = _attrs(xr.DataArray(1.5 * rms, dims="r"), "1", "rms of s")
     ds["vt_mean_err"] = _attrs(xr.DataArray(err, dims="r"), "1", "standard error of vt_mean")
+    ds["vt_mean_far"] = _attrs(xr.DataArray(vt, dims="r"), "1", "mean tangential velocity, far-field window", mean)
+    ds["vt_mean_far_err"] = _attrs(xr.DataArray(err, dims="r"), "1", "standard error of vt_mean_far")
     ds["vt_block"] = _attrs(xr.DataArray(block, dims=("block", "r")), "1", "vt_mean per block", mean)
     ds["phi"] = _attrs(xr.DataArray(phi, dims="r_phi"), "1", "area fraction")
     for v in ("vt", "vr", "spin"):

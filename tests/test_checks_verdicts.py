@@ -75,3 +75,72 @@ def test_report_shows_the_seeds_behind_each_verdict(tmp_path):
     assert "0 PASS, 0 FAIL, 1 INCONCLUSIVE, 0 NOT COMPUTABLE of 1 checks." in text
     assert "| **INCONCLUSIVE** | 3 (≈6 → PASS) |" in text
     assert report.seeds_cell({"verdict": "PASS", "seeds": [2, 4]}) == "2–4"
+
+
+# ---- seeds in study files: the jackknife over seeds, end to end ----------------------------
+
+import json  # noqa: E402
+
+from shearcell_analysis.studies import make_study  # noqa: E402
+
+
+def _reduced(path, level, block_err=1e-4, seed=1):
+    r = np.linspace(0.0, 4.0, 9)
+    ds = xr.Dataset(coords={"r": ("r", r)})
+    # a seed shifts the whole profile: its effect is correlated across r
+    ds["vt_mean"] = ("r", np.full(r.size, level), {"units": "1", "long_name": "v_t"})
+    ds["vt_mean_err"] = ("r", np.full(r.size, block_err), {"units": "1", "long_name": "block error"})
+    ds.attrs["config"] = json.dumps({"seed": seed})
+    ds.to_netcdf(path, engine="h5netcdf")
+    return str(path)
+
+
+def _study(root, name, points, par=None):
+    """points: list of (value, [levels per seed]) -> results/studies/<name>.nc via make_study."""
+    (root / "studies").mkdir(parents=True, exist_ok=True)
+    paths, ids, seeds = [], [], []
+    for value, levels in points:
+        ids.append([f"{name}{value}s{k}" for k in range(len(levels))])
+        seeds.append([k + 1 for k in range(len(levels))])
+        paths += [_reduced(root / f"{name}_{value}_{k}.nc", lv, seed=k + 1) for k, lv in enumerate(levels)]
+    desc = {"name": name, "figures": [], "description": "", "parameter": par,
+            "values": [v for v, _ in points], "run_ids": ids, "seeds": seeds}
+    make_study(paths, desc).to_netcdf(root / "studies" / f"{name}.nc", engine="h5netcdf")
+    return Results(root)
+
+
+def test_single_point_jackknife_sees_the_correlated_seed_effect(tmp_path):
+    levels = [0.10, 0.13, 0.11, 0.14]
+    res = _study(tmp_path, "reference", [(None, levels)])
+    o = checker.evaluate(CLAIM, res, DEFAULTS)
+    s = np.std(levels, ddof=1)
+    # per point the combined SE is s/2; averaging 9 points as if independent would give s/6;
+    # the seed effect moves all of them together, and the jackknife says s/2
+    assert o.value == pytest.approx(np.mean(levels))
+    assert o.err == pytest.approx(s / 2, rel=1e-6)
+    assert o.seeds == [4, 4] and o.error_source == "seed spread and time blocks"
+
+
+def test_two_points_with_different_seed_counts(tmp_path):
+    par = {"name": "mu", "units": "1", "long_name": "mu", "keys": []}
+    a, b = [0.30, 0.34, 0.29], [0.20, 0.26]
+    res = _study(tmp_path, "mu", [(1.0, a), (0.05, b)], par)
+    ds = res.study("mu")
+    assert ds["seed_count"].values.tolist() == [3, 2]
+    assert ds["kernel_seed"].values.tolist() == [[1, 2, 3], [1, 2, -1]]
+    assert ds["vt_mean_by_seed"].dims == ("mu", "seed", "r")
+    claim = {**CLAIM, "quantity": {"name": "vt_difference", "args": {
+        "a": {"study": "mu", "select": {"mu": 1.0}}, "b": {"study": "mu", "select": {"mu": 0.05}},
+        "r_range": [0.0, 4.0]}}, "relation": {"type": "at_least", "bound": 0.0, "strict": True}}
+    o = checker.evaluate(claim, res, DEFAULTS)
+    # a difference of two independent means: var = S_a²/3 + S_b²/2 (stratified jackknife, exact)
+    want = np.sqrt(np.var(a, ddof=1) / 3 + np.var(b, ddof=1) / 2)
+    assert o.value == pytest.approx(np.mean(a) - np.mean(b))
+    assert o.err == pytest.approx(want, rel=1e-6)
+    assert o.seeds == [2, 3] and o.verdict == "PASS"
+
+
+def test_without_seed_copies_the_propagated_error_stands(tmp_path):
+    res = _study(tmp_path, "reference", [(None, [0.12])])
+    o = checker.evaluate(CLAIM, res, DEFAULTS)
+    assert o.err == pytest.approx(1e-4 / 3) and o.seeds == [1, 1]

@@ -37,7 +37,7 @@ def movie_runs(workdir, dry_stdout):
     for block in dry_stdout.split("\n\n"):
         if "rule movie:" in block:
             name = re.search(r"wildcards: movie=(\S+)", block).group(1)
-            rid = re.search(r"input: results/runs/([0-9a-f]{12})/run\.h5", block).group(1)
+            rid = re.search(r"input: results/runs/([0-9a-f]{12}-s[0-9]+)/run\.h5", block).group(1)
             found[name] = rid
     return found
 

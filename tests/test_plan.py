@@ -5,6 +5,10 @@ from plan_helpers import merged, plan_of
 from workflow.lib.plan import PlanError, run_id
 
 
+# config/paper.yaml with one seed per point everywhere (the sharing tests count runs)
+ONE_SEED = {"seeds": 1, "studies": {"reference": {"seeds": None}, "reversed": {"seeds": None}}}
+
+
 def point(plan, study, value=None):
     for p in plan.studies[study].points:
         if value is None or p.value == pytest.approx(value):
@@ -13,7 +17,7 @@ def point(plan, study, value=None):
 
 
 def test_paper_plan_shares_the_runs_it_should():
-    plan = plan_of(merged())
+    plan = plan_of(merged(ONE_SEED))
     base, ref = point(plan, "base"), point(plan, "reference")
     assert point(plan, "mu", 0.44) == base
     assert point(plan, "alpha", 0.0) == base            # alpha = 0 is Eq. 4 with k_t = 0
@@ -31,18 +35,20 @@ def test_paper_plan_shares_the_runs_it_should():
     assert sorted(plan.figures) == list(range(1, 22))
 
 
-def test_adding_a_value_adds_exactly_one_run():
+def test_adding_a_value_adds_exactly_its_seeds_runs():
     before = plan_of(merged())
     cfg = merged()
     cfg["studies"]["mu"]["parameter"]["values"].append(0.6)
     after = plan_of(cfg)
-    assert set(after.runs) - set(before.runs) == {point(after, "mu", 0.6)}
+    new = seeds_of(after, "mu", 0.6)
+    assert set(after.runs) - set(before.runs) == set(new.run_ids)
+    assert len(new.run_ids) == cfg["seeds"]
     assert set(before.runs) <= set(after.runs)
 
 
 def test_run_id_ignores_number_spelling():
-    a = plan_of(merged({"kernel": {"contact": {"mu_disk": 1}}}))
-    b = plan_of(merged({"kernel": {"contact": {"mu_disk": 1.0}}}))
+    a = plan_of(merged(ONE_SEED, {"kernel": {"contact": {"mu_disk": 1}}}))
+    b = plan_of(merged(ONE_SEED, {"kernel": {"contact": {"mu_disk": 1.0}}}))
     assert point(a, "base") == point(b, "base")
     assert run_id({"a": 1.0, "b": [2.0]}) == run_id({"b": [2.0], "a": 1.0})
 
@@ -126,3 +132,54 @@ def test_a_misspelt_study_name_is_refused_by_name():
 def test_figure_numbers_beyond_the_paper_are_allowed():
     plan = plan_of(merged({"studies": {"base": {"figures": [4, 22]}}}))
     assert plan.figures[22] == ["base"]
+
+
+def seeds_of(plan, study, value=None):
+    for p in plan.studies[study].points:
+        if value is None or p.value == pytest.approx(value):
+            return p
+    raise KeyError(value)
+
+
+def test_seeds_make_independent_runs_sharing_the_point_hash():
+    plan = plan_of(merged(ONE_SEED, {"seeds": 3}))
+    p = seeds_of(plan, "mu", 1.0)
+    assert p.seeds == [1, 2, 3] and len(set(p.run_ids)) == 3
+    assert [plan.runs[r]["seed"] for r in p.run_ids] == [1, 2, 3]
+    assert [r.rsplit("-s", 1)[1] for r in p.run_ids] == ["1", "2", "3"]   # the id ends in the seed
+    assert len({r.rsplit("-s", 1)[0] for r in p.run_ids}) == 1           # one hash per point
+    # the seeds differ in nothing but the seed
+    a, b = (dict(plan.runs[r]) for r in p.run_ids[:2])
+    a.pop("seed"), b.pop("seed")
+    assert a == b
+    # shared runs stay shared seed by seed: mu = 0.44 is the base run, seed for seed
+    assert seeds_of(plan, "mu", 0.44).run_ids == seeds_of(plan, "base").run_ids
+    assert len(plan.runs) == 3 * 21
+
+
+def test_per_study_seeds_and_the_reference_serving_fewer_seeds():
+    plan = plan_of(merged({"seeds": 4, "studies": {"reference": {"seeds": 2}, "reversed": {"seeds": 2}}}))
+    ref = seeds_of(plan, "reference")
+    assert len(ref.run_ids) == 2
+    # mu_bottom = 2e-5 has 4 seeds: the first two are the 6-revolution reference runs, the
+    # others 2-revolution runs of their own (no extra 6-revolution runs)
+    mb = seeds_of(plan, "mu_bottom", 2e-5)
+    assert mb.run_ids[:2] == ref.run_ids and mb.seeds == [1, 2, 3, 4]
+    assert [plan.run_schedule[r] for r in mb.run_ids] == ["long", "long", "short", "short"]
+    assert seeds_of(plan, "phi", 0.811).run_ids[:2] == ref.run_ids
+    longs = [r for r, s in plan.run_schedule.items() if s == "long"]
+    assert len(longs) == 4                       # reference and reversed, 2 seeds each
+
+
+def test_seed_offset_draws_another_seed_set():
+    a = plan_of(merged(ONE_SEED, {"seeds": 2}))
+    b = plan_of(merged(ONE_SEED, {"seeds": 2, "seed_offset": 100}))
+    assert seeds_of(b, "mu", 1.0).seeds == [101, 102]
+    assert not set(a.runs) & set(b.runs)
+    assert len(a.runs) == len(b.runs)
+
+
+def test_one_seed_is_todays_plan():
+    plan = plan_of(merged(ONE_SEED))
+    assert all(len(p.run_ids) == 1 and p.seeds == [1] for s in plan.studies.values() for p in s.points)
+    assert len(plan.runs) == 21

@@ -28,7 +28,8 @@ def rigid_run(path, omega_cell, times, omega_wall=OMEGA_IN):
 
 def settings(**kw):
     s = {"kinematics": {"start": 0.0, "end": None, "spacing": 0.5},
-         "steady": {"start": 0.0, "end": None, "spacing": 0.5}, "steady_blocks": 2, "error_blocks": 2}
+         "steady": {"start": 0.0, "end": None, "spacing": 0.5}, "steady_blocks": 2, "error_blocks": 2,
+         "far_field": {"start": 0.0, "end": None, "spacing": 0.5}}
     s.update(kw)
     return s
 
@@ -50,6 +51,37 @@ def test_rigid_rotation_profile(tmp_path):
     assert np.allclose(ds["spin_rms"].values[good], 0, atol=1e-12)
     # steady by construction: every block equals the mean
     assert np.allclose(ds["vt_block"].values[:, good], ds["vt_mean"].values[good])
+    # no scatter in time: zero block errors; the far-field window here is the kinematics window
+    for name in ("vt", "vr", "spin"):
+        assert np.allclose(ds[f"{name}_mean_err"].values[good], 0, atol=1e-12)
+    assert np.allclose(ds["vt_mean_far"].values[good], ds["vt_mean"].values[good])
+
+
+def test_far_field_window_and_block_errors_of_a_noisy_run(tmp_path):
+    """v_t steps from 0.1 to 0.3 of the wall speed halfway through the run: the kinematics window
+    (first half) sees 0.1, the far-field window (all of it) their mean 0.2; the block errors of
+    the whole run see the step."""
+    times = np.arange(0, 10, 0.5)
+    cfg = base_config(R_IN, R_OUT, omega_in=OMEGA_IN)
+    rng = np.random.default_rng(5)
+    n = 3000
+    rp = rng.uniform(R_IN + 0.004, R_OUT - 0.004, n)
+    th = np.broadcast_to(rng.uniform(0, 2 * np.pi, n), (times.size, n))
+    pos = np.stack([rp * np.cos(th), rp * np.sin(th)], -1)
+    et = np.stack([-np.sin(th), np.cos(th)], -1)
+    speed = np.where(times[:, None] < 5, 0.1, 0.3) * OMEGA_IN * R_IN     # positions frozen: only v counts
+    vel = et * speed[..., None]
+    species = np.zeros(n, int)
+    path = tmp_path / "step.h5"
+    write_run(path, times, pos, vel, np.zeros(th.shape), np.full(n, 7.42e-3 / 2), species, cfg)
+    s = settings(kinematics={"start": 0.0, "end": 5.0, "spacing": 0.5})
+    ds = reduce_run(path, s)
+    good = ds["samples"].values > 0
+    assert np.allclose(ds["vt_mean"].values[good], 0.1)
+    assert np.allclose(ds["vt_mean_far"].values[good], 0.2)
+    assert ds["vt_mean_far"].attrs["snapshots"] == times.size
+    # two blocks of the far window: 0.1 and 0.3, standard error of their mean 0.1
+    assert np.allclose(ds["vt_mean_far_err"].values[good], 0.1)
 
 
 def test_wall_speed_normalises(tmp_path):

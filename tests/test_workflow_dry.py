@@ -13,12 +13,25 @@ def test_paper_dry_run_lists_every_simulation(workdir):
     # the "Job stats" table: job, count, min threads, max threads
     counts = dict(re.findall(r"^(\w+)\s+(\d+)\s+\d+\s+\d+\s*$", out, re.M))
     plan = plan_of(merged())
-    assert int(counts["simulate"]) == len(plan.runs) == 21
+    # 19 two-revolution points and 2 six-revolution runs, config/paper.yaml's seeds each
+    assert int(counts["simulate"]) == len(plan.runs) == sum(
+        len(p.run_ids) for s in plan.studies.values() for p in s.points) - _shared(plan)
     assert int(counts["build_kernel"]) == 1                 # a fresh clone builds the kernel
-    assert int(counts["reduce_run"]) == 21 and int(counts["make_study"]) == 9
+    assert int(counts["reduce_run"]) == len(plan.runs) and int(counts["make_study"]) == 9
     assert int(counts["figure"]) == 21 and int(counts["page"]) == 1 and int(counts["checks"]) == 1
     for rid in plan.runs:
         assert f"results/runs/{rid}/run.h5" in out
+
+
+def _shared(plan):
+    """Study points' runs that another point (or study) already has."""
+    seen, dup = set(), 0
+    for s in plan.studies.values():
+        for p in s.points:
+            for r in p.run_ids:
+                dup += r in seen
+                seen.add(r)
+    return dup
 
 
 def _refused(workdir, override, *needles):

@@ -35,9 +35,13 @@ def test_smoke_workflow_end_to_end(workdir):
         xr.open_dataset(nc, engine="h5netcdf").close()
     page = (workdir / "results/index.md").read_text()
     assert page.count("![Fig.") == 21 and "Paper checks" in page
-    # one more mu: exactly one new simulation, and only Fig. 5 is redrawn
+    # the smoke config's mu and reference studies have 2 seeds: each point combines them
+    mu = xr.open_dataset(workdir / "results/studies/mu.nc", engine="h5netcdf")
+    assert mu["seed_count"].values.tolist() == [2, 2, 2, 2] and mu["vt_mean_by_seed"].sizes["seed"] == 2
+    mu.close()
+    # one more mu: exactly one new point (its 2 seeds), and only Fig. 5 is redrawn
     (workdir / "more.yaml").write_text("studies:\n  mu:\n    parameter:\n      values: [1.0, 0.44, 0.2, 0.05, 0.6]\n")
     dry = snakemake(["figures", "-n", "--cores", "2", "--configfile", "config/smoke.yaml", "more.yaml"], workdir)
     stats = dict(re.findall(r"^(\w+)\s+(\d+)\s+\d+\s+\d+\s*$", dry.stdout, re.M))
-    assert stats.get("simulate") == "1" and stats.get("figure") == "1", dry.stdout[-3000:]
+    assert stats.get("simulate") == "2" and stats.get("figure") == "1", dry.stdout[-3000:]
     assert set(re.findall(r"wildcards: n=(\d\d)", dry.stdout)) == {"05"}

@@ -26,7 +26,10 @@ def experiment_profile_distance(res, src, figure, var="vt_mean"):
 def pdf_curve(res, study, var, r_pdf, select=None):
     p = pdf_at(res, study, var, r_pdf, select)
     c = np.asarray(p[p.dims[0]].values, float)
-    return Profile(c, np.nan_to_num(np.asarray(p.values, float)))
+    err = None
+    if f"{var}_err" in res.study(study):
+        err = np.nan_to_num(np.asarray(pdf_at(res, study, f"{var}_err", r_pdf, select).values, float))
+    return Profile(c, np.nan_to_num(np.asarray(p.values, float)), err)
 
 
 @quantity("shear_transition_phi")

@@ -27,6 +27,14 @@ def ring_hist(res, study, ring):
     return ang, y
 
 
+def ring_hist_err(res, study, ring):
+    """Standard error of each bin of the ring's histogram (seed spread), None without one."""
+    if "fabric_angle_hist_err" not in res.study(study):
+        return None
+    e = res.var(study, "fabric_angle_hist_err").isel(ring=ring).transpose("angle")
+    return np.nan_to_num(np.asarray(e.values, float))
+
+
 def height_near(ang, y, centre, halfwidth):
     d = np.abs(((ang - centre) + 90.0) % 180.0 - 90.0)
     sel = d <= halfwidth
@@ -47,7 +55,7 @@ def literal_asymmetry(res, study, ring, angle, halfwidth):
 @quantity("fabric_hist")
 def fabric_hist(res, study, ring):
     ang, y = ring_hist(res, study, ring)
-    return Profile(ang, y)
+    return Profile(ang, y, ring_hist_err(res, study, ring))
 
 
 @quantity("fabric_asymmetry")

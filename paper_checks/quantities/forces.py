@@ -30,7 +30,15 @@ def force_tail_fit(res, study, x_min=1.5, min_points=4):
 @quantity("force_tail_attr")
 def force_tail_attr(res, study):
     """The reduction's fitted tail exponent as a positive decay rate k = -tail_exponent: the
-    contract stores the exponent negative; a positive one is refused (contract.tail_decay_rate)."""
+    contract stores the exponent negative; a positive one is refused (contract.tail_decay_rate).
+    A study with seeds has it as the variable force_tail_exponent (mean over seeds, with its
+    standard error; docs/data-format.md §3)."""
+    if "force_tail_exponent" in res.study(study):
+        b = float(res.var(study, "force_tail_exponent"))
+        e = float(res.var(study, "force_tail_exponent_err"))
+        if not b < 0:
+            raise NotComputable(f"{study}.nc: force_tail_exponent = {b} is not negative")
+        return Scalar(-b, abs(e), {"stored": b})
     da = res.var(study, "force_pdf")
     k, e = contract.tail_decay_rate(da, f"{study}.nc force_pdf")
     return Scalar(k, e, {"stored": float(da.attrs["tail_exponent"])})
@@ -80,6 +88,7 @@ def force_chain_extent(res, study, strong=1.0):
     missing = [n for n in names if n not in ds]
     if missing:
         raise NotComputable(f"{study}.nc lacks {missing}")
+    ds = {n: res.var(study, n) for n in names}     # read through res: one seed's snapshot
     fn = np.asarray(ds["chain_fn"].values, float)
     if fn.size == 0 or not np.any(fn > 0):
         raise NotComputable("no contact forces in the snapshot")

@@ -10,7 +10,7 @@ from ..model import NotComputable, Profile, Series
 
 @quantity("spin_profile")
 def spin_profile(res, src):
-    x, y, err = source_profile(res, src, "spin_mean", None)
+    x, y, err = source_profile(res, src, "spin_mean", "spin_mean_err")
     return Profile(x, y, err)
 
 
@@ -18,17 +18,19 @@ def spin_profile(res, src):
 def spin_lobe_amplitudes(res, src, r_range, min_abs):
     """max |s| of each run of one sign (a lobe) in the band, from the wall outwards.
     Points with |s| <= min_abs are noise and neither start nor split a lobe."""
-    x, y, _ = source_profile(res, src, "spin_mean", None)
+    x, y, err = source_profile(res, src, "spin_mean", "spin_mean_err")
     sel = (x > r_range[0]) & (x < r_range[1]) & np.isfinite(y) & (np.abs(y) > min_abs)
     xs, ys = x[sel], y[sel]
+    es = np.zeros_like(ys) if err is None else np.nan_to_num(err[sel])
     if xs.size == 0:
         raise NotComputable(f"no |s| > {min_abs} in {r_range}")
     lobes, start = [], 0
     for i in range(1, xs.size + 1):
         if i == xs.size or np.sign(ys[i]) != np.sign(ys[start]):
             seg = slice(start, i)
-            lobes.append((float(np.mean(xs[seg])), float(np.max(np.abs(ys[seg])))))
+            k = start + int(np.argmax(np.abs(ys[seg])))
+            lobes.append((float(np.mean(xs[seg])), float(abs(ys[k])), float(es[k])))
             start = i
     if len(lobes) < 2:
         raise NotComputable(f"only {len(lobes)} lobe(s) of one sign: no oscillation to measure")
-    return Series([a for _, a in lobes], [0.0] * len(lobes), [f"r≈{c:.2f}" for c, _ in lobes])
+    return Series([a for _, a, _ in lobes], [e for _, _, e in lobes], [f"r≈{c:.2f}" for c, _, _ in lobes])

@@ -36,4 +36,4 @@ def block_trend(res, study, r_range, select=None):
     else:
         t = abs(k) / k_err
     return Scalar(float(t), 0.0, {"slope_per_block": float(k), "relative_drift_over_run": drift,
-                                  "blocks": n})
+                                  "blocks": n}, is_statistic=True)

@@ -31,9 +31,10 @@ def vt_log_fit(res, src, r_range, what="r2"):
 
 
 @quantity("vt_far_field_level")
-def vt_far_field_level(res, src, r_range):
-    """Median |v_t| in the band: the level of the flat tail on a semilog plot."""
-    x, y, err = source_profile(res, src)
+def vt_far_field_level(res, src, r_range, var="vt_mean"):
+    """Median |v_t| in the band: the level of the flat tail on a semilog plot. `var` picks the
+    profile (vt_mean_far: the far-field window, revolutions 2-6 of the reference run)."""
+    x, y, err = source_profile(res, src, var, f"{var}_err")
     sel = (x >= r_range[0]) & (x <= r_range[1]) & np.isfinite(y)
     n = int(np.count_nonzero(sel))
     if n == 0:

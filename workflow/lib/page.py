@@ -40,9 +40,14 @@ def render(figures, studies, checks_md, benchmarks, profile, source):
     times = {rid: wall_time(path) for rid, path in benchmarks.items()}
     where = {}
     for name, s in studies.items():
-        for v, rid in zip(s["values"], s["run_ids"]):
+        for v, rids, seeds in zip(s["values"], s["run_ids"], s.get("seeds") or [None] * len(s["values"])):
             pname = (s.get("parameter") or {}).get("name")
-            where.setdefault(rid, []).append(name if v is None else f"{name} ({pname} = {v:g})")
+            rids = rids if isinstance(rids, list) else [rids]
+            for k, rid in enumerate(rids):
+                parts = [] if v is None else [f"{pname} = {v:g}"]
+                if seeds and len(rids) > 1:
+                    parts.append(f"seed {seeds[k]}")
+                where.setdefault(rid, []).append(name + (f" ({', '.join(parts)})" if parts else ""))
     lines = [f"# shearcell results — profile `{profile}`", "",
              f"Source revision `{source}`. Every figure of Schöllmann, PRE 59, 889 (1999), rebuilt by "
              "`snakemake --cores all all`; run ids are hashes of the kernel configs "

@@ -1,17 +1,24 @@
 """Expand config/*.yaml into runs (kernel configs keyed by their hash) and study points.
 
 A run's kernel config holds what the workflow config sets (its `kernel` section, the study's
-overrides, the schedule) and nothing else: the kernel fills in every other key with its own
-default (docs/config.md), so the workflow never restates a kernel default. A run id is the
-first 12 hex digits of the sha1 of that config as canonical JSON (sorted keys, numbers as
-floats except integer-typed keys), so two study points with equal settings are one run.
+overrides, the schedule, the seed) and nothing else: the kernel fills in every other key with
+its own default (docs/config.md), so the workflow never restates a kernel default.
 
-A point whose physics (the config less its schedule) equals a named run's (config `runs`) is
-served by that named run when the named run's schedule covers the point's (as long, every
-snapshot of the point's among its own, contacts if the point needs them): that is how the
-6-revolution reference run also stands for mu_bottom = 2e-5 and phi = 0.811. The kernel is
-deterministic and its trajectory does not depend on its length or output schedule
-(tests/test_schedule_independence.py), so the first revolutions are the short run's.
+Each study point is an ensemble of seeds: `seeds: N` on a study (default: the config's
+`seeds`) makes N runs whose kernel `seed` is the resolved config's seed + `seed_offset` + k,
+k = 0 … N − 1, so a second full run with another `seed_offset` draws another seed set.
+
+A run id is `<hash>-s<seed>`: the first 12 hex digits of the sha1 of the run's kernel config
+less its seed, as canonical JSON (sorted keys, numbers as floats except integer-typed keys),
+then the seed; so two study points with equal parameters are one run, and the seeds of one
+point share the hash. A point's seed whose physics (the config less its schedule) equals a
+named run's (config `runs`) with the same seed is served by that named run when the named
+run's schedule covers the point's (as long, every snapshot of the point's among its own,
+contacts if the point needs them): that is how the 6-revolution reference run also stands for
+mu_bottom = 2e-5 and phi = 0.811. The kernel is deterministic and its trajectory does not
+depend on its length or output schedule (tests/test_schedule_independence.py). Only a named
+run's seed that some study needs as such serves others: a point with more seeds than the
+reference study has its remaining seeds as runs of its own schedule.
 """
 import copy
 import hashlib
@@ -34,7 +41,13 @@ class PlanError(ValueError):
 @dataclass
 class Point:
     value: object          # the study parameter's value, None for a single-run study
-    run_id: str
+    run_ids: list          # one run per seed
+    seeds: list            # the kernel seed of each run
+
+    @property
+    def run_id(self):
+        """The first seed's run."""
+        return self.run_ids[0]
 
 
 @dataclass
@@ -54,7 +67,8 @@ class Plan:
     figures: dict          # figure number -> list of study names
 
     def study_runs(self, study):
-        return [p.run_id for p in self.studies[study].points]
+        """Every run of the study, point by point, seed by seed (make_study's input order)."""
+        return [rid for p in self.studies[study].points for rid in p.run_ids]
 
 
 def set_path(cfg, dotted, value):
@@ -115,7 +129,20 @@ def canonical_json(cfg):
 
 
 def run_id(cfg):
-    return hashlib.sha1(canonical_json(cfg).encode()).hexdigest()[:12]
+    """`<hash>-s<seed>`: the hash of the config less its seed, then the seed (contract 5)."""
+    rest = {k: v for k, v in cfg.items() if k != "seed"}
+    h = hashlib.sha1(canonical_json(rest).encode()).hexdigest()[:12]
+    return f"{h}-s{cfg.get('seed', DEFAULT_SEED)}"
+
+
+# the kernel's default seed (kernel.schema.yaml), for a config that does not set one
+DEFAULT_SEED = 1
+
+
+def with_seed(cfg, seed):
+    out = copy.deepcopy(cfg)
+    out["seed"] = int(seed)
+    return out
 
 
 def physics(cfg):
@@ -221,14 +248,17 @@ def build_plan(config, kernel_schema, written=None):
     if written is not None:
         check_studies(config, written)
     res = _Resolver(config, kernel_schema)
-    runs, run_schedule = {}, {}
-    named = {}   # named run -> (physics, id, schedule name)
+    default_seeds = int(config.get("seeds", 1))
+    offset = int(config.get("seed_offset", 0))
+
+    # the named runs, without their seeds
+    named = {}   # named run -> (config, schedule)
     for name, spec in config["runs"].items():
         cfg = res.kernel_config(f"runs.{name}", list(spec.get("set", {}).items()), spec["schedule"])
-        rid = run_id(cfg)
-        runs[rid], run_schedule[rid] = cfg, spec["schedule"]
-        named[name] = (physics(cfg), rid, spec["schedule"])
+        named[name] = (cfg, spec["schedule"])
 
+    # every study point and seed as its own config
+    requests = []   # (study, Study, value, [(cfg, schedule)], from)
     studies, figures = {}, {}
     for sname, s in config["studies"].items():
         if s["from"] not in config["runs"]:
@@ -242,6 +272,7 @@ def build_plan(config, kernel_schema, written=None):
         values = par["values"] if par else [None]
         if par and not par["keys"]:
             raise PlanError(f"studies.{sname}.parameter.keys: empty")
+        n_seeds = int(s.get("seeds") or default_seeds)
         study = Study(sname, list(s["figures"]), par, s.get("description", ""))
         for v in values:
             overrides = list(common)
@@ -252,33 +283,49 @@ def build_plan(config, kernel_schema, written=None):
                         overrides += list(case.get("set", {}).items())
             where = f"studies.{sname}" + (f" ({par['name']} = {v})" if par else "")
             cfg = res.kernel_config(where, overrides, schedule)
-            rid = _served_by(cfg, schedule, named, s["from"], config["schedules"], runs)
-            if rid is None:
-                rid = run_id(cfg)
-                runs[rid], run_schedule[rid] = cfg, schedule
-            if any(p.run_id == rid for p in study.points) and par:
-                raise PlanError(f"{where}: same run as another value of the study")
-            study.points.append(Point(v, rid))
+            first = int(cfg.get("seed", DEFAULT_SEED)) + offset
+            seeded = [with_seed(cfg, first + k) for k in range(n_seeds)]
+            requests.append((study, v, where, seeded, schedule, s["from"]))
         studies[sname] = study
         for f in study.figures:
             figures.setdefault(int(f), []).append(sname)
-    # a run no study uses (a named run only) is not simulated
-    used = {p.run_id for st in studies.values() for p in st.points}
-    runs = {k: v for k, v in runs.items() if k in used}
-    run_schedule = {k: v for k, v in run_schedule.items() if k in used}
+
+    # a named run's seed serves other points only where some study asks for it as it is
+    wanted = {run_id(c) for *_, seeded, _, _ in requests for c in seeded}
+    serving = {}   # (named run, physics) -> (id, config, schedule)
+    for name, (cfg, sched) in named.items():
+        for *_, seeded, _, _ in requests:
+            for c in seeded:
+                nc = with_seed(cfg, c["seed"])
+                if run_id(nc) in wanted:
+                    serving[(name, physics(nc))] = (run_id(nc), nc, sched)
+
+    runs, run_schedule = {}, {}
+    for study, v, where, seeded, schedule, origin in requests:
+        ids, seeds = [], []
+        for c in seeded:
+            # the study's own named run first, then any other with the same physics
+            for rname in [origin] + [n for n in named if n != origin]:
+                hit = serving.get((rname, physics(c)))
+                if hit and _covers(hit, c, schedule, config["schedules"]):
+                    rid, rc, rs = hit
+                    break
+            else:
+                rid, rc, rs = run_id(c), c, schedule
+            runs[rid], run_schedule[rid] = rc, rs
+            ids.append(rid)
+            seeds.append(c["seed"])
+        if study.parameter and any(set(ids) & set(p.run_ids) for p in study.points):
+            raise PlanError(f"{where}: same run as another value of the study")
+        study.points.append(Point(v, ids, seeds))
     return Plan(runs, run_schedule, studies, figures)
 
 
-def _served_by(cfg, schedule, named, own, schedules, runs):
-    """The id of a named run (the study's own first) with the point's physics whose schedule
-    covers the point's, or None: the point is then a run of its own."""
-    phys = physics(cfg)
-    for rname in [own] + [n for n in named if n != own]:
-        nphys, rid, nsched = named[rname]
-        if (nphys == phys and output_extras(runs[rid]) == output_extras(cfg)
-                and schedule_covers(schedules[nsched], schedules[schedule])):
-            return rid
-    return None
+def _covers(hit, cfg, schedule, schedules):
+    """A named run serves a point's seed only if its schedule covers the point's and it writes
+    the same extra output: else a long point would get a short run without contacts."""
+    _, rc, rs = hit
+    return output_extras(rc) == output_extras(cfg) and schedule_covers(schedules[rs], schedules[schedule])
 
 
 def load_yaml(path):

@@ -130,7 +130,8 @@ def study_description_of(name):
         "description": s.description,
         "parameter": s.parameter,
         "values": [p.value for p in s.points],
-        "run_ids": [p.run_id for p in s.points],
+        "run_ids": [p.run_ids for p in s.points],
+        "seeds": [p.seeds for p in s.points],
     }, sort_keys=True)
 
 

@@ -99,7 +99,7 @@ rule xdmf:
     log:
         "logs/xdmf/{path}.log",
     wildcard_constraints:
-        path=r"runs/[0-9a-f]{12}|checks/[a-z_]+",
+        path=r"runs/[0-9a-f]{12}-s[0-9]+|checks/[a-z_]+",
     threads: 1
     resources:
         mem_mb=500,

@@ -54,6 +54,7 @@ definitions:
       from: {type: string, description: "named run (key of runs) whose parameters the study starts from", default: base}
       schedule: {type: [string, "null"], description: "schedule name; null: the named run's", default: null}
       set: {allOf: [{$ref: "#/definitions/overrides"}], description: "kernel keys every point of the study changes (dotted paths)", default: {}}
+      seeds: {type: [integer, "null"], minimum: 1, description: "independent runs (kernel seeds) per point; null: the config's seeds", default: null}
       parameter:
         type: object
         additionalProperties: false
@@ -77,6 +78,8 @@ definitions:
                 set: {allOf: [{$ref: "#/definitions/overrides"}], description: "extra kernel keys for this value (dotted paths)", default: {}}
 properties:
   profile: {type: string, description: "name of this config (paper, smoke); written into every reduced file", default: paper}
+  seeds: {type: integer, minimum: 1, description: "independent runs (kernel seeds) per study point, for studies that do not set their own (docs/statistics.md)", default: 1}
+  seed_offset: {type: integer, minimum: 0, description: "added to every run's kernel seed: a second full run with another offset draws another seed set", default: 0}
   kernel:
     $ref: "kernel.schema.yaml"
     description: "Table II: the kernel config every run starts from (docs/config.md)"
@@ -119,6 +122,10 @@ properties:
       steady:
         allOf: [{$ref: "#/definitions/window"}]
         description: "snapshots split into blocks for vt_block (steady-state check)"
+        default: {start: 62.8, end: null, spacing: 0.2}
+      far_field:
+        allOf: [{$ref: "#/definitions/window"}]
+        description: "snapshots of vt_mean_far, the profile the far-field check reads (revolutions 2-6 of the reference run)"
         default: {start: 62.8, end: null, spacing: 0.2}
       steady_blocks: {type: integer, minimum: 1, description: "number of blocks for vt_block", default: 5}
       error_blocks: {type: integer, minimum: 2, description: "blocks of the kinematics window for vt_mean_err", default: 10}
