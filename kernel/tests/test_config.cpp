@@ -67,8 +67,8 @@ TEST(Config, NegativeRadius) {
                "particles[0].radius", "must be > 0");
 }
 TEST(Config, MoreDisksThanFit) { expect_error({{"species", {{{"count", 5000}}, {{"count", 400}}}}}, "species", "more disks than fit"); }
-TEST(Config, TimeStepTooCoarse) { expect_error({{"numerics", {{"tc_over_dt", 4}}}}, "numerics.tc_over_dt", "must be >= 5"); }
-TEST(Config, DtTooCoarse) { expect_error({{"numerics", {{"dt", 1e-3}}}}, "numerics.dt", "below 5"); }
+TEST(Config, TimeStepTooCoarse) { expect_error({{"numerics", {{"tc_over_dt", 9}}}}, "numerics.tc_over_dt", "must be >= 10"); }
+TEST(Config, DtTooCoarse) { expect_error({{"numerics", {{"dt", 1e-3}}}}, "numerics.dt", "is below 10"); }
 TEST(Config, OverdampedContact) { expect_error({{"contact", {{"gamma_n", 5.0}}}}, "contact.gamma_n", "critical damping"); }
 TEST(Config, SnapshotIntervalShorterThanDt) {
   expect_error({{"output", {{"snapshots", {{"interval", 1e-6}}}}}}, "output.snapshots.interval", "shorter than dt");

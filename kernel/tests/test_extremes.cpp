@@ -180,9 +180,9 @@ TEST(Extremes, OverdampedContactIsRefusedBeforeAnyStep) {
 // The stability limit of each integrator, measured in this cell (compression at 0.05 m/s):
 // Verlet unstable at t_c/dt <= 5, Euler <= 3, Gear <= 15 (in the reference cell and the smoke
 // cell: <= 4 / <= 5, <= 3, <= 12; docs/accuracy.md). Well below it the run goes unstable and
-// the stepper stops it (UnstableError, exit 3 on the command line); at 10 (Verlet, Euler) and
-// 20 (Gear) the same cell runs through. The config floor is bypassed (c.dt set after
-// validation) to reach the unstable side.
+// the stepper stops it (UnstableError, exit 3 on the command line); at the config floor, 10
+// (Verlet, Euler) and 20 (Gear), the same cell runs through. The floor is bypassed (c.dt set
+// after validation) to reach the unstable side.
 TEST(Extremes, EachIntegratorFailsBelowItsStabilityLimitAndTheFailureIsDetected) {
   const struct { const char* integ; double unstable, stable; } cases[] = {
       {"verlet", 3, 10}, {"euler", 2, 10}, {"gear", 8, 20}};
@@ -203,6 +203,28 @@ TEST(Extremes, EachIntegratorFailsBelowItsStabilityLimitAndTheFailureIsDetected)
       if (!threw) expect_inside(sim.world());
     }
   }
+}
+
+// The config floor: t_c/dt below 10 (Verlet, Euler) or 20 (Gear) is refused before any step,
+// naming the key and the integrator. At the floor a head-on collision's e_n stays within 15%
+// of the exact law at every contact phase (measured: Verlet 13.5%, Euler 11.5%, Gear 3.3%);
+// just below it Verlet and Euler reach 27% and 24% (t_c/dt = 8), and Gear is unstable in the
+// cell of the test above at 15.
+TEST(Extremes, TimeStepFloorPerIntegrator) {
+  const struct { const char* integ; double floor; } cases[] = {{"verlet", 10}, {"euler", 10}, {"gear", 20}};
+  for (const auto& c : cases) {
+    try {
+      parse_config(small_cell({{"numerics", {{"integrator", c.integ}, {"tc_over_dt", c.floor - 0.1}}}}));
+      ADD_FAILURE() << c.integ << ": t_c/dt below the floor was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("numerics.tc_over_dt"), std::string::npos) << e.what();
+    }
+    EXPECT_LT(scan(c.floor, c.integ).e_max, 0.15) << c.integ;
+  }
+  const Cli r = run_cli(small_cell({{"numerics", {{"integrator", "gear"}, {"tc_over_dt", 15}}}}), "gear15");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("gear"), std::string::npos) << r.err;
+  EXPECT_FALSE(r.any_file);
 }
 
 // A run that goes unstable leaves no file that could pass for a result: exit 3, a message
@@ -361,6 +383,28 @@ TEST(Extremes, SizeRatioOneToThree) {
   EXPECT_LT(b.max_overlap, 0.25 * sim.world().min_radius);
 }
 
+// dt resolves the shortest contact, whichever species is listed first: with the large disks
+// first, t_c/dt = 60 still holds for two small disks (it was 21 when dt came from species 0's
+// pair: a 1:3 ratio in diameter is 9 in mass, 3 in t_c). In a particles scene an explicitly
+// light particle sets it.
+TEST(Extremes, TimeStepResolvesTheLightestPairInAnyOrder) {
+  const nlohmann::json small = {{"name", "small"}, {"diameter", 7.42e-3}, {"weight", 0.0036}, {"count", 180}};
+  const nlohmann::json large = {{"name", "large"}, {"diameter", 22.26e-3}, {"weight", 0.0324}, {"count", 20}};
+  const Config a = parse_config(small_cell({{"species", {small, large}}}));
+  const Config b = parse_config(small_cell({{"species", {large, small}}}));
+  EXPECT_DOUBLE_EQ(a.dt, b.dt);
+  const double tc_small = a.derived["pairs"]["small-small"]["t_c"].get<double>();
+  EXPECT_NEAR(tc_small / b.dt, 60.0, 1e-9);
+  EXPECT_EQ(b.derived["tc_over_dt_pair"], "small-small");
+
+  nlohmann::json light = particles_config({{-0.01, 0}, {0.01, 0}}, {{"tangential_law", "none"}}, 0.1);
+  light["particles"][0]["mass"] = kSmallMass / 4;
+  const Config c = parse_config(light);
+  const Collision lin = linear_oscillator(352.1, 0.19, kSmallMass / 4 * kSmallMass / (kSmallMass / 4 + kSmallMass));
+  EXPECT_NEAR(c.dt, lin.t_c / 60, 1e-15);
+  EXPECT_EQ(c.derived["tc_over_dt_pair"], "the two lightest particles");
+}
+
 // ---- disks started overlapping --------------------------------------------------------------
 
 // Reference: the overlap ODE m x'' = -f(x, x') of the paper's law from x0 at rest, to x = 0,
@@ -407,6 +451,6 @@ TEST(Extremes, DisksStartedOverlappingBeyondTheBoundAreStopped) {
   const double x0 = 0.6 * kSmallRadius, half = kSmallRadius - x0 / 2;
   const Cli r = run_cli(particles_config({{-half, 0}, {half, 0}}, {{"tangential_law", "none"}}, 0.01), "overlapping");
   EXPECT_TRUE(r.status == 2 || r.status == 3) << r.status << ": " << r.err;
-  EXPECT_NE(r.err.find("overlap"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("start overlapping"), std::string::npos) << r.err;
   EXPECT_FALSE(r.any_file);
 }

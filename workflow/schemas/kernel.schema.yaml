@@ -106,7 +106,7 @@ properties:
     default: {}
     properties:
       dt: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "time step", x-unit: "s", default: null, x-absent: "t_c / tc_over_dt", x-exclusive-with: "numerics.tc_over_dt"}
-      tc_over_dt: {type: "number", minimum: 5.0, description: "dt = t_c / tc_over_dt, t_c of a species-0 pair (a contact needs several steps)", default: 60.0, x-exclusive-with: "numerics.dt", x-resolved: "omitted: numerics.dt carries the resolved value"}
+      tc_over_dt: {type: "number", minimum: 10.0, description: "dt = t_c / tc_over_dt, t_c of the shortest contact (the lightest pair of disks, or a disk and a wall); at least 10, and 20 with gear (docs/accuracy.md)", default: 60.0, x-exclusive-with: "numerics.dt", x-resolved: "omitted: numerics.dt carries the resolved value"}
       integrator: {enum: ["verlet", "gear", "euler"], description: "the time integrator", default: "verlet"}
       skin: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "Verlet-table skin: the table is rebuilt when a particle has moved more than skin/2", x-unit: "m", default: null, x-default: "0.1 species[0].diameter"}
       near_skin: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "the force pass evaluates the table entries within this gap, refreshed when a disk moved half of it; at most skin (equal: no near list)", x-unit: "m", default: null, x-default: "numerics.skin / 40"}

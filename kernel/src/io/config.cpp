@@ -1,5 +1,6 @@
 #include "io/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -81,33 +82,68 @@ static void derive(Config& c) {
   const double m00 = m0 / 2;  // two species-0 disks
   if (c.e_n_requested > 0) c.law.gamma_n = gamma_for_restitution(c.law.k_n, c.e_n_requested, m00);
   nlohmann::json pairs = nlohmann::json::object();
-  auto report = [&](const std::string& name, double meff) {
+  // dt resolves the shortest contact there can be: the smallest t_c of any pair of disks or of
+  // a disk and a wall (the lightest pair; species 0's pair only when species 0 is lightest).
+  double tc = INFINITY;
+  std::string tc_pair;
+  bool sets_dt = c.scene == Scene::Couette;  // a particles scene: its particles' pairs set dt
+  auto contact_time = [&](const std::string& name, double meff) {
     if (c.law.gamma_n >= critical_damping(c.law.k_n, meff))
       throw ConfigError(std::string(c.e_n_requested > 0 ? "contact.e_n" : "contact.gamma_n") +
                         ": gamma_n = " + fmt(c.law.gamma_n) + " kg/s is at or above critical damping (" +
                         fmt(critical_damping(c.law.k_n, meff)) + ") for " + name +
-                        ": no collision, t_c and e_n undefined");
+                        ": the paper's t_c = pi / omega has no real omega there, and dt derives from it");
     const Collision lin = linear_oscillator(c.law.k_n, c.law.gamma_n, meff);
+    if (sets_dt && lin.t_c < tc) tc = lin.t_c, tc_pair = name;
+    return lin;
+  };
+  auto report = [&](const std::string& name, double meff) {
+    const Collision lin = contact_time(name, meff);
     const Collision ex = head_on(c.normal_law, c.law.k_n, c.law.gamma_n, meff);
     pairs[name] = {{"m_eff", meff}, {"t_c", lin.t_c}, {"e_n", lin.e_n},
                    {"t_c_exact", ex.t_c}, {"e_n_exact", ex.e_n}};
   };
+  // Couette: every pair of species present and each with the walls. Particles: the pairs of
+  // its particles (explicit masses may be lighter than their species'), the walls if enabled.
   for (size_t a = 0; a < c.species.size(); ++a) {
     const double ma = mass_of(c, static_cast<int>(a), c.species[a].diameter / 2);
     for (size_t b = a; b < c.species.size(); ++b) {
       const double mb = mass_of(c, static_cast<int>(b), c.species[b].diameter / 2);
+      sets_dt = c.scene == Scene::Couette && c.species[a].count > 0 && c.species[b].count > 0 &&
+                (a != b || c.species[a].count > 1);
       report(c.species[a].name + "-" + c.species[b].name, ma * mb / (ma + mb));
     }
+    sets_dt = c.scene == Scene::Couette && c.species[a].count > 0;
     report(c.species[a].name + "-wall", ma);
   }
-  const double tc = linear_oscillator(c.law.k_n, c.law.gamma_n, m00).t_c;
+  sets_dt = true;
+  if (c.scene == Scene::Particles) {
+    std::vector<double> m;
+    for (const auto& p : c.particles) m.push_back(p.mass > 0 ? p.mass : mass_of(c, p.species, p.radius));
+    std::sort(m.begin(), m.end());
+    if (m.size() >= 2) contact_time("the two lightest particles", m[0] * m[1] / (m[0] + m[1]));
+    if (!m.empty() && c.walls_enabled) contact_time("the lightest particle and a wall", m[0]);
+  }
+  if (!std::isfinite(tc)) {  // a lone particle without walls: no contact, species 0's pair
+    tc = linear_oscillator(c.law.k_n, c.law.gamma_n, m00).t_c;
+    tc_pair = c.species[0].name + "-" + c.species[0].name + " (no contact possible)";
+  }
+  // The least t_c/dt each integrator resolves (docs/accuracy.md, "The extremes"): below it a
+  // head-on collision's e_n is off by more than 15% at some contact phase, and the test cells
+  // go unstable below 6 (Verlet), 4 (Euler) and 20 (Gear, whose stability interval is about a
+  // third of Verlet's).
+  const double floor = c.integrator == Integrator::Gear ? 20 : 10;
+  const char* integ = c.integrator == Integrator::Gear ? "gear" : c.integrator == Integrator::Euler ? "euler" : "verlet";
   if (c.dt == 0) {
-    c.dt = tc / c.tc_over_dt;  // tc_over_dt >= 5: its range in the key table
+    if (c.tc_over_dt < floor)
+      throw ConfigError("numerics.tc_over_dt: " + fmt(c.tc_over_dt) + " is below " + fmt(floor) +
+                        ", the least t_c/dt the " + integ + " integrator resolves (docs/accuracy.md)");
+    c.dt = tc / c.tc_over_dt;
   } else {
     c.tc_over_dt = tc / c.dt;
-    if (c.tc_over_dt < 5)
-      throw ConfigError("numerics.dt: t_c/dt = " + fmt(c.tc_over_dt) + " is below 5; use dt <= " +
-                        fmt(tc / 5));
+    if (c.tc_over_dt < floor)
+      throw ConfigError("numerics.dt: t_c/dt = " + fmt(c.tc_over_dt) + " (t_c of " + tc_pair + ") is below " +
+                        fmt(floor) + ", the least the " + integ + " integrator resolves; use dt <= " + fmt(tc / floor));
   }
   if (c.snap_count > 0 && c.snap_interval < c.dt)
     throw ConfigError("output.snapshots.interval: " + fmt(c.snap_interval) +
@@ -161,6 +197,7 @@ static void derive(Config& c) {
   c.derived["k_t"] = c.tangential_law == TangentialLaw::Spring ? c.law.k_t : 0.0;
   c.derived["dt"] = c.dt;
   c.derived["tc_over_dt"] = c.tc_over_dt;
+  c.derived["tc_over_dt_pair"] = tc_pair;
   c.derived["shear_time"] = c.shear_time;
 }
 

@@ -162,8 +162,9 @@ std::vector<Key> make_table() {
       number("numerics.dt", FIELD(c.dt)).unit("s").gt(0)
           .absent("t_c / tc_over_dt").exclusive("numerics.tc_over_dt")
           .doc("time step"),
-      number("numerics.tc_over_dt", FIELD(c.tc_over_dt)).def(60.0).ge(5).omit()
-          .doc("dt = t_c / tc_over_dt, t_c of a species-0 pair (a contact needs several steps)"),
+      number("numerics.tc_over_dt", FIELD(c.tc_over_dt)).def(60.0).ge(10).omit()
+          .doc("dt = t_c / tc_over_dt, t_c of the shortest contact (the lightest pair of disks, or a disk and a "
+               "wall); at least 10, and 20 with gear (docs/accuracy.md)"),
       choice("numerics.integrator",
              {{"verlet", "velocity Verlet (the paper's); damping and friction see the velocity predicted to full step"},
               {"gear", "Gear 5-value predictor-corrector"},

@@ -58,7 +58,8 @@ double max_step_motion(const World& w) { return 0.5 * w.cfg.max_overlap_fraction
       << w.cfg.max_overlap_fraction << " of the smallest radius (" << w.min_radius << " m)";
     if (wj >= 0) m << "; largest disk-disk overlap between disks " << wi << " and " << wj;
     else m << " at a wall contact";
-    m << " (reduce numerics.dt or the ring speed)";
+    if (w.step == 0) m << " (the disks start overlapping: move them apart)";
+    else m << " (reduce numerics.dt, the ring speed or protocol.compression_rate)";
   }
   throw UnstableError(m.str());
 }
