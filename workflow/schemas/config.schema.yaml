@@ -228,3 +228,9 @@ properties:
       the kernel executable. The default is built by the workflow's build rule; any other
       path is used as it is (tests/fake_kernel.py stands in for it in the workflow tests)
     default: build/bin/shearcell
+  tradeoff_config:
+    type: string
+    description: >
+      the speed/accuracy sweep's own config, read by the `tradeoff` target
+      (workflow/rules/tradeoff.smk, docs/accuracy.md); config/tradeoff_smoke.yaml is its small variant
+    default: config/tradeoff.yaml

@@ -1,0 +1,177 @@
+# The speed/accuracy trade of the kernel's numerics (docs/accuracy.md): `snakemake --cores all
+# tradeoff`. Its own config, config/tradeoff.yaml (`tradeoff_config`), sweeps the integrators
+# and t_c/dt (and, at the baseline, skin and near_skin) over (a) head-on collisions and an
+# elastic gas and (b) the reference cell of the workflow config; a refused (exit 2) or unstable
+# (exit 3) point is a result of the sweep, recorded in its JSON, not a failed job.
+sys.path.insert(0, str(Path(workflow.basedir) / "scripts"))
+import tradeoff_plan  # noqa: E402
+
+try:
+    TRADEOFF = tradeoff_plan.load(config["tradeoff_config"])
+    TRADEOFF_CELL = tradeoff_plan.cell_points(TRADEOFF, config, KERNEL_SCHEMA)
+except (tradeoff_plan.TradeoffError, OSError) as err:
+    raise WorkflowError(f"tradeoff_config: {err}") from None
+TRADEOFF_GAS = tradeoff_plan.gas_points(TRADEOFF)
+TRADEOFF_COLLISIONS = tradeoff_plan.collision_ids(TRADEOFF)
+# Each rule's code: editing the figure script redraws, never reruns a simulation.
+TRADEOFF_CODE = {
+    name: [f"workflow/scripts/tradeoff_{m}.py" for m in mods]
+    for name, mods in {"twobody": ["kernel", "twobody"], "cell": ["kernel", "plan", "cell"],
+                       "collect": ["plan", "collect"], "figure": ["figure"]}.items()
+}
+TRADEOFF_OUT = "results/tradeoff"
+
+
+wildcard_constraints:
+    point="[A-Za-z0-9_.-]+",
+
+
+def tradeoff_point(kind, wildcards):
+    table = {"gas": TRADEOFF_GAS, "cell": TRADEOFF_CELL}[kind]
+    if wildcards.point not in table:
+        raise WorkflowError(f"tradeoff: no {kind} point {wildcards.point}")
+    return table[wildcards.point]
+
+
+rule tradeoff_collision:
+    input:
+        kernel=KERNEL_BIN,
+        code=TRADEOFF_CODE["twobody"],
+    output:
+        f"{TRADEOFF_OUT}/collision/{{point}}.json",
+    params:
+        python=PYTHON,
+        cases=lambda w: json.dumps(TRADEOFF["collision"], sort_keys=True),
+        integrator=lambda w: w.point.split("-")[0],
+        ratio=lambda w: w.point.split("-")[1],
+    log:
+        "logs/tradeoff/collision/{point}.log",
+    threads: 1
+    resources:
+        mem_mb=300,
+        runtime=5,
+    shell:
+        "{params.python} workflow/scripts/tradeoff_twobody.py collision --kernel {input.kernel}"
+        " --integrator {params.integrator} --tc-over-dt {params.ratio} --cases '{params.cases}'"
+        " --work {TRADEOFF_OUT}/collision/{wildcards.point}.work --out {output} > {log} 2>&1"
+
+
+rule tradeoff_gas:
+    input:
+        kernel=KERNEL_BIN,
+        code=TRADEOFF_CODE["twobody"],
+    output:
+        f"{TRADEOFF_OUT}/gas/{{point}}.json",
+    params:
+        python=PYTHON,
+        args=lambda w: tradeoff_gas_args(tradeoff_point("gas", w)),
+    log:
+        "logs/tradeoff/gas/{point}.log",
+    threads: 1
+    resources:
+        mem_mb=300,
+        runtime=10,
+    shell:
+        "{params.python} workflow/scripts/tradeoff_twobody.py gas --kernel {input.kernel} {params.args}"
+        " --work {TRADEOFF_OUT}/gas/{wildcards.point}.work --out {output} > {log} 2>&1"
+
+
+def tradeoff_gas_args(p):
+    g = TRADEOFF["gas"]
+    d_small = config["kernel"].get("species", [{}])[0].get("diameter", 7.42e-3)
+    skin = (p.skin if p.skin is not None else 0.1) * d_small
+    args = [f"--integrator {p.integrator}", f"--tc-over-dt {p.tc_over_dt:g}",
+            f"--n {g['n']}", f"--speed {g['speed']:g}", f"--radius {g['R']:g}", f"--duration {g['duration']:g}",
+            "--seeds " + ",".join(str(s) for s in g["seeds"])]
+    if p.skin is not None or p.near_skin is not None:
+        args.append(f"--skin {skin:.12g}")
+    if p.near_skin is not None:
+        args.append(f"--near-skin {p.near_skin * skin:.12g}")
+    return " ".join(args)
+
+
+rule tradeoff_cell_config:
+    output:
+        f"{TRADEOFF_OUT}/cell/{{point}}/config.json",
+    params:
+        text=lambda w: json.dumps(tradeoff_point("cell", w).kernel, indent=2, sort_keys=True),
+    log:
+        "logs/tradeoff/cell/{point}.config.log",
+    resources:
+        mem_mb=100,
+        runtime=1,
+    script:
+        "../scripts/write_run_config.py"
+
+
+rule tradeoff_cell:
+    # One kernel run of the reference cell (minutes), reduced and its paper-check quantities
+    # evaluated; status.json says whether it ran, was refused or went unstable.
+    input:
+        kernel=KERNEL_BIN,
+        config=f"{TRADEOFF_OUT}/cell/{{point}}/config.json",
+        code=TRADEOFF_CODE["cell"] + analysis_sources(),
+    output:
+        f"{TRADEOFF_OUT}/cell/{{point}}/status.json",
+    params:
+        python=PYTHON,
+        reduce=lambda w: json.dumps(tradeoff_plan.reduce_settings(TRADEOFF, config), sort_keys=True),
+        keep="--keep-run" if TRADEOFF["cell"].get("keep_runs") else "",
+    log:
+        "logs/tradeoff/cell/{point}.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    shell:
+        "{params.python} workflow/scripts/tradeoff_cell.py --kernel {input.kernel} --config {input.config}"
+        " --reduce '{params.reduce}' --out {output} {params.keep} > {log} 2>&1"
+
+
+rule tradeoff_collect:
+    input:
+        collision=expand(f"{TRADEOFF_OUT}/collision/{{p}}.json", p=TRADEOFF_COLLISIONS),
+        gas=expand(f"{TRADEOFF_OUT}/gas/{{p}}.json", p=sorted(TRADEOFF_GAS)),
+        cell=expand(f"{TRADEOFF_OUT}/cell/{{p}}/status.json", p=sorted(TRADEOFF_CELL)),
+        code=TRADEOFF_CODE["collect"],
+        tradeoff_config=config["tradeoff_config"],
+    output:
+        json=f"{TRADEOFF_OUT}/tradeoff.json",
+        md=f"{TRADEOFF_OUT}/tradeoff.md",
+    params:
+        python=PYTHON,
+    log:
+        "logs/tradeoff/collect.log",
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    shell:
+        "{params.python} workflow/scripts/tradeoff_collect.py --config {input.tradeoff_config}"
+        " --results {TRADEOFF_OUT} --json {output.json} --md {output.md} > {log} 2>&1"
+
+
+rule tradeoff_figure:
+    input:
+        json=f"{TRADEOFF_OUT}/tradeoff.json",
+        code=TRADEOFF_CODE["figure"],
+    output:
+        png=f"{TRADEOFF_OUT}/tradeoff.png",
+        pdf=f"{TRADEOFF_OUT}/tradeoff.pdf",
+    params:
+        python=PYTHON,
+    log:
+        "logs/tradeoff/figure.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    shell:
+        "{params.python} workflow/scripts/tradeoff_figure.py {input.json} {output.png} {output.pdf} > {log} 2>&1"
+
+
+rule tradeoff:
+    input:
+        f"{TRADEOFF_OUT}/tradeoff.json",
+        f"{TRADEOFF_OUT}/tradeoff.md",
+        f"{TRADEOFF_OUT}/tradeoff.png",
