@@ -18,6 +18,8 @@ packages=(
 test_packages=(
   clang libclang-rt-14-dev      # kernel/fuzz (libFuzzer) and the AddressSanitizer/UBSan unit-test build
   paraview python3-paraview     # tests/test_xdmf.py: pvbatch opens the XDMF sidecars (docs/viewing.md)
+  slurm-wlm munge               # tests/test_slurm.py (-m slurm): tools/slurm-local's one-node cluster (docs/slurm.md)
+  xvfb                          # tools/gallery.sh: ParaView's window for the README screenshot
 )
 
 want=("${packages[@]}")

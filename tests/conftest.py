@@ -11,6 +11,18 @@ SNAKEMAKE = "/usr/bin/snakemake"
 
 def pytest_configure(config):
     config.addinivalue_line("markers", "smoke: runs the smoke workflow end to end with the real kernel (minutes)")
+    config.addinivalue_line("markers", "slurm: the smoke workflow through a real local SLURM cluster (~15 min, root); "
+                            "runs only when asked for: -m slurm")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Tests marked slurm run only when the -m expression names them (docs/slurm.md)."""
+    if "slurm" in (config.getoption("markexpr") or ""):
+        return
+    keep = [item for item in items if "slurm" not in item.keywords]
+    if len(keep) != len(items):
+        config.hook.pytest_deselected(items=[item for item in items if "slurm" in item.keywords])
+        items[:] = keep
 
 
 def copy_workflow(dest):

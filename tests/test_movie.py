@@ -152,3 +152,12 @@ def test_memory_is_flat_in_the_number_of_frames(tmp_path):
           f"the {n - 10} frames in between read {data_mb:.1f} MB")
     assert data_mb > 8
     assert growth < 2.0
+
+
+def test_window_picks_the_snapshot_meant():
+    # snapshots fall on whole time steps: the one at "9.03" is at 9.02998 (dt = 4e-5)
+    times = 6.28 + 0.05 * np.arange(60) - 1.712e-5
+    idx = movie.select_frames(times, every=1, start=9.03, end=None, max_frames=1)
+    assert idx.tolist() == [55]
+    idx = movie.select_frames(times, every=2, start=6.28, end=6.58, max_frames=None)
+    assert idx.tolist() == [0, 2, 4, 6]

@@ -1,4 +1,5 @@
 # Stage 1: build the kernel with CMake, so the main job starts from a fresh clone.
+import os
 
 
 rule build_kernel:
@@ -8,7 +9,9 @@ rule build_kernel:
         "build/bin/shearcell",
     log:
         "logs/build/kernel.log",
-    threads: workflow.cores
+    # not workflow.cores: under --cluster without --cores it is unset and stops the workflow;
+    # locally Snakemake caps this at --cores, on a cluster it is the job's --cpus-per-task
+    threads: min(os.cpu_count() or 1, 8)
     resources:
         mem_mb=2000,
         runtime=30,

@@ -7,6 +7,10 @@ CHECKS_SOURCES = sorted(f for f in glob("paper_checks/**/*", recursive=True)
                         if Path(f).is_file() and "__pycache__" not in f and not f.endswith(".md"))
 
 
+# a one-line config: not worth a cluster job (--profile workflow/profiles/slurm)
+localrules: checks_stop_config
+
+
 rule checks_stop_config:
     input:
         code="paper_checks/stop_scene.py",

@@ -4,6 +4,10 @@
 
 # The movie names, their runs and options: movies_plan.smk.
 
+# writing a sidecar takes milliseconds: never worth a cluster job
+localrules: xdmf
+
+
 rule movie:
     input:
         run=lambda wildcards: f"results/runs/{MOVIES[wildcards.movie][0]}/run.h5",

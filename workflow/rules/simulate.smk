@@ -1,5 +1,8 @@
 # Stage 2: one kernel run per distinct resolved config.
 
+# writing a config file is not worth a cluster job (--profile workflow/profiles/slurm)
+localrules: run_config
+
 
 rule run_config:
     output:

@@ -124,11 +124,14 @@ def field_values(frame, field, run):
 
 
 def select_frames(times, every, start, end, max_frames):
+    """Indices of the snapshots to film. start/end pick by time with half a snapshot interval
+    of slack: snapshots fall on whole time steps, so the one meant by 9.03 may be at 9.02998."""
     idx = np.arange(times.size)
+    slack = 0.5 * float(np.median(np.diff(times))) if times.size > 1 else 1e-9
     if start is not None:
-        idx = idx[times[idx] >= start - 1e-9]
+        idx = idx[times[idx] >= start - slack]
     if end is not None:
-        idx = idx[times[idx] <= end + 1e-9]
+        idx = idx[times[idx] <= end + slack]
     idx = idx[::max(1, every)]
     if max_frames:
         idx = idx[:max_frames]
@@ -171,13 +174,15 @@ class CellArtist:
                                      zorder=2)
             self.ax.add_collection(coll)
             self.bumps[ring] = coll
-        self.lines = LineCollection([], colors="k", zorder=4, capstyle="round")
+        # black over the v_t and spin maps; green over the stress map, whose top end is black
+        self.lines = LineCollection([], colors="#00b000" if field == "stress" else "k", zorder=4, capstyle="round")
         if chains:
             self.ax.add_collection(self.lines)
         cb = self.fig.colorbar(self.disks, cax=cax, extend="both")
         cb.set_label(spec["label"])
         self.text = self.ax.text(0.01, 0.99, "", transform=self.ax.transAxes, va="top", ha="left",
-                                 family="monospace", fontsize=9, zorder=5)
+                                 family="monospace", fontsize=9, zorder=5,
+                                 bbox=dict(facecolor="white", alpha=0.85, edgecolor="none", pad=1.5))
         self.ax.text(0.99, 0.99, run.title, transform=self.ax.transAxes, va="top", ha="right", fontsize=8,
                      zorder=5)
         self.fig.canvas.draw()
@@ -225,6 +230,14 @@ def ffmpeg_command(width, height, fps, crf, out):
             "-threads", "1", "-movflags", "+faststart", "-f", "mp4", str(out)]
 
 
+def write_png(artist, path):
+    """The current frame as a small PNG (256 colours: the README's gallery keeps images small)."""
+    from PIL import Image
+
+    img = Image.frombuffer("RGBA", (artist.width, artist.height), bytes(artist.fig.canvas.buffer_rgba()))
+    img.convert("RGB").quantize(256, dither=Image.Dither.NONE).save(path, optimize=True)
+
+
 def rss_mb():
     """Resident memory of this process (MB), from /proc/self/statm."""
     with open("/proc/self/statm") as fh:
@@ -255,7 +268,7 @@ def render(run_path, out, field="vt", chains=False, every=1, start=None, end=Non
             for n, k in enumerate(idx, 1):
                 proc.stdin.write(artist.draw(frames.frame(int(k))))
                 if n == 1 and frame_png:
-                    artist.fig.savefig(frame_png, dpi=artist.fig.dpi)
+                    write_png(artist, frame_png)
                 if rss:
                     rss.write(f"{n} {rss_mb():.2f}\n")
                 bar.update(n)
