@@ -132,6 +132,7 @@ def main():
     bench = read_benchmarks(root)
     kern = read_kernel_logs(root)
     kernel_s = sum(b["s"] for b in bench.values())
+    kernel_cpu_s = sum(b["cpu_time"] for b in bench.values())
     kernel_loop_s = sum(k["kernel_s"] for k in kern.values())
     psteps = sum(k["particle_steps"] for k in kern.values())
     lns, lsrc = lammps_ns(a)
@@ -140,14 +141,17 @@ def main():
            "kernel_loop_s": kernel_loop_s, "kernel_share_of_core_time": kernel_s / (wall * a.cores) if wall else None,
            "wall_with_a_simulation_running_s": sim_union, "before_first_simulation_s": (first_sim_start - first).total_seconds(),
            "after_last_simulation_s": (last - last_sim_end).total_seconds(), "particle_steps": psteps,
-           "production_ns_per_particle_step": kernel_loop_s * 1e9 / psteps if psteps else None}
+           "production_ns_per_particle_step": kernel_loop_s * 1e9 / psteps if psteps else None,
+           "kernel_cpu_s": kernel_cpu_s,
+           "production_ns_per_particle_step_cpu": kernel_cpu_s * 1e9 / psteps if psteps else None}
     print(f"Snakemake log: {lg}")
     print(f"wall time of the run: {wall:.0f} s ({wall / 60:.1f} min) on {a.cores} cores, {len(done)} jobs")
     print(f"kernel: {len(sim)} simulations, {kernel_s:.0f} s of job time ({kernel_loop_s:.0f} s in the time loops), "
           f"{res['kernel_share_of_core_time']:.0%} of the run's {wall * a.cores:.0f} core-seconds; a simulation "
           f"was running during {sim_union:.0f} s ({sim_union / wall:.0%}) of the wall time")
-    print(f"  {psteps:.3g} particle-steps at {res['production_ns_per_particle_step']:.2f} ns each in production "
-          f"(wall time of the time loops, {a.cores} runs side by side, output included)")
+    print(f"  {psteps:.3g} particle-steps: {res['production_ns_per_particle_step']:.2f} ns each in wall time of the "
+          f"time loops ({a.cores} runs side by side, output included), {res['production_ns_per_particle_step_cpu']:.2f} ns "
+          f"in CPU time ({kernel_cpu_s:.0f} s, Snakemake's cpu_time of the jobs)")
     print(f"before the first simulation: {res['before_first_simulation_s']:.0f} s; after the last one: "
           f"{res['after_last_simulation_s']:.0f} s")
     print("job time by rule (s):")
@@ -158,13 +162,17 @@ def main():
         res["dominant_rest"] = rest[0][0]
         print(f"the rest is dominated by '{rest[0][0]}' ({rest[0][1]:.0f} s of job time)")
     if lns:
+        # CPU against CPU: LAMMPS's loop CPU time per disk-step from the race, the kernel's
+        # jobs' CPU time; the wall time the simulations would take grows by that ratio.
         lammps_s = psteps * lns * 1e-9
-        res.update({"lammps_ns_per_disk_step": lns, "lammps_source": lsrc, "lammps_kernel_s": lammps_s,
-                    "lammps_over_kernel": lammps_s / kernel_loop_s,
-                    "paper_wall_at_lammps_speed_s": wall + (lammps_s - kernel_loop_s) / a.cores})
-        print(f"LAMMPS at {lns:.2f} ns per disk-step ({lsrc}): the same particle-steps take {lammps_s:.0f} core-s, "
-              f"{res['lammps_over_kernel']:.1f}x the kernel's {kernel_loop_s:.0f}; the paper would take about "
-              f"{res['paper_wall_at_lammps_speed_s'] / 60:.0f} min on {a.cores} cores instead of {wall / 60:.1f}")
+        ratio = lammps_s / kernel_cpu_s
+        sim_wall = sum((j["end"] - j["start"]).total_seconds() for j in sim)
+        res.update({"lammps_ns_per_disk_step": lns, "lammps_source": lsrc, "lammps_cpu_s": lammps_s,
+                    "lammps_over_kernel": ratio,
+                    "paper_wall_at_lammps_speed_s": wall + (ratio - 1) * sim_wall / a.cores})
+        print(f"LAMMPS at {lns:.2f} ns per disk-step ({lsrc}): the same particle-steps take {lammps_s:.0f} s of CPU, "
+              f"{ratio:.1f}x the kernel's {kernel_cpu_s:.0f} s; with the simulations {ratio:.1f}x longer the run would take "
+              f"about {res['paper_wall_at_lammps_speed_s'] / 60:.0f} min on {a.cores} cores instead of {wall / 60:.1f}")
     if a.json:
         Path(a.json).write_text(json.dumps(res, indent=1, default=str))
 

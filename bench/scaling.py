@@ -3,8 +3,9 @@
 
 Cells of N disks in a wider annulus at the same packing fraction (the paper's phi = 0.811,
 Table II species in the reference ratio, the reference inner ring, turning at 0.1 s-1),
-each prepared by compression in 2 s, 0.5 s of relaxation and 0.5 s of shear, then timed
-with `shearcell bench` (thread CPU time, ns per particle-step):
+each prepared by compression in --compress s (default 2), --relax s of relaxation (0.5) and
+--warm s of shear (0.5), then timed with `shearcell bench` (thread CPU time, ns per
+particle-step):
 
   one core     each N alone, pinned to --cpu;
   two cores    two runs of the same cell side by side, pinned to cores 0 and 1 (what the
@@ -33,25 +34,25 @@ def outer_radius(n):
     return math.sqrt(R_IN ** 2 + (n / N_REF) * (R_OUT ** 2 - R_IN ** 2))
 
 
-def cell_config(n):
+def cell_config(n, compress=2.0, relax=0.5):
     r_out = outer_radius(n)
     # The lattice fill is looser than the packing (phi 0.66 against 0.80): it starts at
-    # R_fill ~ sqrt(R_in^2 + 1.22 (R_out^2 - R_in^2)); compress that gap in 2 s.
+    # R_fill ~ sqrt(R_in^2 + 1.22 (R_out^2 - R_in^2)); compress that gap in `compress` s.
     r_fill = math.sqrt(R_IN ** 2 + 1.23 * (r_out ** 2 - R_IN ** 2))
     return {"fill": {"phi": 0.811},
             "walls": {"outer": {"radius": r_out}},
             "bottom_friction": {"mu": 2e-5},
-            "protocol": {"compression_rate": max(0.01, (r_fill - r_out) / 2.0), "relax_time": 0.5,
+            "protocol": {"compression_rate": max(0.01, (r_fill - r_out) / compress), "relax_time": relax,
                          "shear_time": 600.0},
             "output": {"snapshots": {"count": 0}}}
 
 
-def steps_for(n):
-    return max(2000, min(40000, int(2e9 / n)))  # ~2e9 particle-steps, at most 40k steps
+def steps_for(n, particle_steps=2e9):
+    return max(2000, min(40000, int(particle_steps / n)))  # at most 40k steps
 
 
-def bench(cfg_path, steps, repeat, cpu):
-    cmd = ["taskset", "-c", str(cpu), str(KERNEL), "bench", "--config", str(cfg_path), "--warm", "0.5",
+def bench(cfg_path, steps, repeat, cpu, warm):
+    cmd = ["taskset", "-c", str(cpu), str(KERNEL), "bench", "--config", str(cfg_path), "--warm", str(warm),
            "--steps", str(steps), "--repeat", str(repeat)]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
@@ -64,10 +65,10 @@ def bench(cfg_path, steps, repeat, cpu):
             "prep_cpu_s": float(prep.group(1)) if prep else None}
 
 
-def side_by_side(cfg_path, steps, repeat):
+def side_by_side(cfg_path, steps, repeat, warm):
     """Two benches of the same cell at once, on cores 0 and 1."""
     procs = [subprocess.Popen(["taskset", "-c", str(c), str(KERNEL), "bench", "--config", str(cfg_path), "--warm",
-                               "0.5", "--steps", str(steps), "--repeat", str(repeat)],
+                               str(warm), "--steps", str(steps), "--repeat", str(repeat)],
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for c in (0, 1)]
     out = []
     for p in procs:
@@ -84,6 +85,10 @@ def main():
     p.add_argument("--side-by-side", default="3000,30000", help="sizes also run two at a time (cores 0 and 1)")
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--cpu", type=int, default=1)
+    p.add_argument("--compress", type=float, default=2.0, help="seconds of compression")
+    p.add_argument("--relax", type=float, default=0.5, help="seconds of relaxation")
+    p.add_argument("--warm", type=float, default=0.5, help="seconds of shear before timing")
+    p.add_argument("--particle-steps", type=float, default=2e9, help="timed per round (at least 2000 steps)")
     p.add_argument("--json")
     a = p.parse_args()
     cpu_model = next((l.split(":", 1)[1].strip() for l in subprocess.run(["lscpu"], capture_output=True, text=True)
@@ -94,14 +99,14 @@ def main():
     pairs = {int(x) for x in a.side_by_side.split(",") if x}
     for n in (int(x) for x in a.sizes.split(",")):
         cfg = work / f"cell_{n}.json"
-        cfg.write_text(json.dumps(cell_config(n)))
-        steps = steps_for(n)
-        r = bench(cfg, steps, a.repeat, a.cpu)
+        cfg.write_text(json.dumps(cell_config(n, a.compress, a.relax)))
+        steps = steps_for(n, a.particle_steps)
+        r = bench(cfg, steps, a.repeat, a.cpu, a.warm)
         r.update({"requested": n, "outer_radius": outer_radius(n), "steps": steps, "load": os.getloadavg()[0]})
         line = (f"N = {r['disks']:8d} (R_out {r['outer_radius']:.3f} m, {r['contacts_per_disk']:.2f} contacts per disk): "
                 f"{r['ns_min']:.2f} ns per particle-step (min of {a.repeat} x {steps} steps; all {r['ns']})")
         if n in pairs:
-            both = side_by_side(cfg, steps, a.repeat)
+            both = side_by_side(cfg, steps, a.repeat, a.warm)
             r["side_by_side_ns"] = both
             line += f"; two side by side: {both[0]:.2f} and {both[1]:.2f} ns"
         results["sizes"].append(r)
