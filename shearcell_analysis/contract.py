@@ -565,9 +565,13 @@ def write_dataset(ds, path, command):
     numeric variables compressed, a CF `history` attribute (command, `source` revision)
     appended to any the inputs had, byte-identical for equal content."""
     import h5py
+    import xarray as xr
 
     path = Path(path)
-    ds = ds.copy()
+    # Variables in name order: the bytes must not follow the order a computation happened to
+    # build them in (set iteration order changes with the interpreter's hash seed).
+    ds = xr.Dataset({k: ds[k].variable for k in sorted(ds.data_vars)},
+                    coords={k: ds.coords[k].variable for k in sorted(ds.coords)}, attrs=dict(ds.attrs))
     old = ds.attrs.get("history", "")
     line = history_line(command, ds.attrs.get("source", "unknown"))
     ds.attrs["history"] = f"{old}\n{line}" if old else line

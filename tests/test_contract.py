@@ -193,3 +193,17 @@ def test_read_parameters(tmp_path):
     path = small_run(tmp_path / "run.h5")
     config, derived = contract.read_parameters(path)
     assert config == base_config() and "t_c" in derived
+
+
+def test_write_dataset_bytes_do_not_follow_the_order_variables_were_built_in(tmp_path):
+    """A study combined in another process (another hash seed, another set order) built its
+    variables in another order; the file must still be the same bytes (a resumed workflow
+    compares equal to an uninterrupted one)."""
+    r = np.linspace(0, 1, 64)
+    parts = {f"v{i}": ("r", np.sin(r * i)) for i in range(6)}
+    a = xr.Dataset(dict(parts), coords={"r": r})
+    b = xr.Dataset(dict(reversed(list(parts.items()))), coords={"r": r})
+    assert list(a.data_vars) != list(b.data_vars)
+    contract.write_dataset(a, tmp_path / "a.nc", "test")
+    contract.write_dataset(b, tmp_path / "b.nc", "test")
+    assert (tmp_path / "a.nc").read_bytes() == (tmp_path / "b.nc").read_bytes()

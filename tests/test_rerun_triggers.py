@@ -35,7 +35,7 @@ def up_to_date(workdir):
     assert res.returncode == 0, res.stderr[-3000:]
     files = [line.split("\t")[0] for line in res.stdout.splitlines()[1:] if "\t" in line]
     assert any(f.endswith("run.h5") for f in files) and "build/bin/shearcell" in files
-    runs = [f for f in files if re.match(r"results/runs/\w+/run.h5$", f)]
+    runs = [f for f in files if re.match(r"results/runs/[\w-]+/run.h5$", f)]
     files += [f"results/benchmarks/simulate/{f.split('/')[2]}.tsv" for f in runs]
     for f in files:
         p = workdir / f

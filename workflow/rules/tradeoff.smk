@@ -29,7 +29,7 @@ rule tradeoff_collision:
     shell:
         "{params.python} workflow/scripts/tradeoff_twobody.py collision --kernel {input.kernel}"
         " --integrator {params.integrator} --tc-over-dt {params.ratio} --cases '{params.cases}'"
-        " --work {TRADEOFF_OUT}/collision/{wildcards.point}.work --out {output} > {log} 2>&1"
+        " --work {output}.work --out {output} > {log} 2>&1"
 
 
 rule tradeoff_gas:
@@ -49,7 +49,7 @@ rule tradeoff_gas:
         runtime=10,
     shell:
         "{params.python} workflow/scripts/tradeoff_twobody.py gas --kernel {input.kernel} {params.args}"
-        " --work {TRADEOFF_OUT}/gas/{wildcards.point}.work --out {output} > {log} 2>&1"
+        " --work {output}.work --out {output} > {log} 2>&1"
 
 
 rule tradeoff_cell_config:
@@ -110,7 +110,7 @@ rule tradeoff_collect:
         runtime=10,
     shell:
         "{params.python} workflow/scripts/tradeoff_collect.py --config {input.tradeoff_config}"
-        " --results {TRADEOFF_OUT} --json {output.json} --md {output.md} > {log} 2>&1"
+        " --results $(dirname {output.json}) --json {output.json} --md {output.md} > {log} 2>&1"
 
 
 rule tradeoff_figure:

@@ -162,7 +162,10 @@ def reduce_settings(tc, wf_config):
     """The workflow's reduce settings with every window replaced by the cell's."""
     s = copy.deepcopy(wf_config["reduce"])
     w = dict(tc["cell"]["window"])
-    for key in ("kinematics", "fabric", "forces", "steady"):
-        s[key] = dict(w)
+    # every averaging window (a {start, end, spacing} mapping), so a window added to the
+    # workflow's reduce settings later (far_field) cannot point past the cell's shorter run
+    for key, value in s.items():
+        if isinstance(value, dict) and {"start", "spacing"} <= set(value):
+            s[key] = dict(w)
     s["stress_snapshot"] = w["start"]
     return s
