@@ -20,6 +20,7 @@ test_packages=(
   paraview python3-paraview     # tests/test_xdmf.py: pvbatch opens the XDMF sidecars (docs/viewing.md)
   slurm-wlm munge               # tests/test_slurm.py (-m slurm): tools/slurm-local's one-node cluster (docs/slurm.md)
   xvfb                          # tools/gallery.sh: ParaView's window for the README screenshot
+  lammps                        # tests/test_lammps_export.py (round trip) and bench/lammps_race.py (the same state raced)
 )
 
 want=("${packages[@]}")
