@@ -103,7 +103,9 @@ def test_smoke_workflow_through_slurm(tmp_path):
         ids = [ext for _, ext in submitted]
         ctld = (cluster / "log" / "slurmctld.log").read_text()
         slurmd = (cluster / "log" / "slurmd.log").read_text()
-        allocated = set(re.findall(r"sched: Allocate JobId=(\d+)", ctld))
+        # the main scheduler logs "sched: Allocate JobId=N", the backfill scheduler (jobs that wait
+        # for a free CPU) "sched/backfill: _start_job: Started JobId=N"
+        allocated = set(re.findall(r"(?:sched: Allocate|sched/backfill: _start_job: Started) JobId=(\d+)", ctld))
         launched = set(re.findall(r"Launching batch job (\d+)", slurmd))
         assert len(ids) >= 60, f"only {len(ids)} jobs submitted"
         assert set(ids) <= allocated and set(ids) <= launched, sorted(set(ids) - (allocated & launched))
