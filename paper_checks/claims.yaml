@@ -267,9 +267,15 @@ claims:
     claim: 9
     figure: "12"
     paper: "A steep decrease within the shear zone can be found whereas the decrease more outside is much slower."
-    quantity: {name: rms_slope_ratio, args: {src: {study: reference}, inner: [0.5, 4.0], outer: [6.0, 18.0]}}
+    quantity: {name: rms_slope_ratio, args: {src: {study: reference}, inner: [0.5, 4.0], outer: [6.0, 18.0], scale: linear}}
     relation: {type: at_least, bound: 2.0}
-    tolerance_reason: "'Much slower': the log-slope of rms(v_t) in the shear zone at least twice that outside."
+    tolerance_reason: >-
+      'Much slower': the slope of rms(v_t) in the shear zone at least twice that outside, read as
+      Fig. 12 draws it (linear axes, 0 … 0.3): a uniform decrease across the gap gives 1. The
+      earlier reading compared slopes of ln rms, i.e. asked for a kink on a semilog plot, which
+      the paper neither shows nor claims (docs/workflow.md, Readings: 1.2–2.0 below jamming,
+      2.4–2.5 above, 5–15 for this reading in every run).
+    note: "Reading: Fig. 12 is linear (docs/workflow.md, Readings of the paper, tested); the log-slope ratio is in the details of rms_slope_ratio(scale: log)."
 
   - id: rms_exceeds_mean_outside
     claim: 9

@@ -124,3 +124,36 @@ def test_a_flipped_tail_exponent_sign_is_refused_not_folded(tmp_path):
     contract.write_dataset(ds, root / "studies" / "reference.nc", "flip the sign")
     with pytest.raises(contract.ContractError, match="not negative"):
         q("force_tail_attr", Results(root), study="reference")
+
+
+class _Profiles:
+    """A results stand-in holding one reference profile of vt_rms."""
+    def __init__(self, r, y):
+        import xarray as xr
+        self.da = xr.DataArray(y, dims="r", coords={"r": r})
+
+    def var(self, study, name, select=None):
+        return self.da
+
+
+@pytest.mark.parametrize("profile, log_ratio, linear_ratio", [
+    ("exponential", 1.0, "> 5"),        # one exponential: one log-slope, a steep-then-slow linear plot
+    ("linear", "< 1", 1.0),             # a uniform decrease: equal linear slopes (steeper in log outside)
+])
+def test_rms_slope_ratio_reads_log_and_linear_plots(profile, log_ratio, linear_ratio):
+    r = np.linspace(0.2, 20, 50)
+    y = 0.3 * np.exp(-r / 3.0) if profile == "exponential" else 0.3 - 0.014 * r
+    res = _Profiles(r, y)
+    args = dict(src={"study": "reference"}, inner=[0.5, 4.0], outer=[6.0, 18.0])
+    for scale, want in (("log", log_ratio), ("linear", linear_ratio)):
+        got = q("rms_slope_ratio", res, scale=scale, **args).value
+        if isinstance(want, str):
+            assert (got > float(want[2:])) if want[0] == ">" else (got < float(want[2:])), (scale, got)
+        else:
+            assert got == pytest.approx(want, rel=1e-6), (scale, got)
+
+
+def test_rms_slope_ratio_refuses_an_unknown_scale():
+    res = _Profiles(np.linspace(0.2, 20, 50), np.linspace(0.3, 0.01, 50))
+    with pytest.raises(ValueError, match="scale"):
+        q("rms_slope_ratio", res, src={"study": "reference"}, inner=[0.5, 4], outer=[6, 18], scale="semilog")
