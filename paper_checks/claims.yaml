@@ -271,11 +271,11 @@ claims:
     relation: {type: at_least, bound: 2.0}
     tolerance_reason: >-
       'Much slower': the slope of rms(v_t) in the shear zone at least twice that outside, read as
-      Fig. 12 draws it (linear axes, 0 … 0.3): a uniform decrease across the gap gives 1. The
-      earlier reading compared slopes of ln rms, i.e. asked for a kink on a semilog plot, which
-      the paper neither shows nor claims (docs/workflow.md, Readings: 1.2–2.0 below jamming,
-      2.4–2.5 above, 5–15 for this reading in every run).
-    note: "Reading: Fig. 12 is linear (docs/workflow.md, Readings of the paper, tested); the log-slope ratio is in the details of rms_slope_ratio(scale: log)."
+      Fig. 12 draws it (linear axes, 0 ... 0.3): a uniform decrease across the gap gives 1 and fails.
+      The earlier reading compared slopes of ln rms, i.e. asked for a kink on a semilog plot, which
+      the paper neither draws nor states (docs/workflow.md, Readings: log-slope ratio 1.5 for the
+      reference, 0.9-3.5 over the other runs; linear ratio 10.6 and 4.8-15).
+    note: "Reading: Fig. 12 is drawn on linear axes (docs/workflow.md, Readings of the paper, tested); the log-slope reading is rms_slope_ratio with scale: log."
 
   - id: rms_exceeds_mean_outside
     claim: 9

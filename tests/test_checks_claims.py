@@ -82,3 +82,27 @@ def test_bad_claims_file_is_rejected(tmp_path):
                    .replace(", tolerance_reason: 'because of reasons'", ""))
     with pytest.raises(ValueError, match=r"claims/0 \(claim x\): 'tolerance_reason' is a required property"):
         claims.load(bad)
+
+
+def test_rms_steep_then_slow_reads_fig12_as_drawn(doc):
+    """The claim as claims.yaml writes it (linear slopes, bound 2): the steep-then-slow profile
+    of a linear plot passes, a uniform decrease fails, whatever the log-slopes say."""
+    import numpy as np
+    import xarray as xr
+    from paper_checks.model import FAIL, PASS
+
+    c = next(c for c in doc["claims"] if c["id"] == "rms_steep_then_slow")
+    assert c["quantity"]["args"]["scale"] == "linear" and c["relation"]["bound"] == 2.0
+
+    class Profiles:
+        def __init__(self, y):
+            self.da = xr.DataArray(y, dims="r", coords={"r": r})
+
+        def var(self, study, name, select=None):
+            return self.da
+
+    r = np.linspace(0.2, 20, 50)
+    rel = {k: v for k, v in c["relation"].items() if k != "type"}
+    for y, want in ((0.3 * np.exp(-r / 3.0), PASS), (0.3 - 0.014 * r, FAIL)):
+        m = QUANTITIES[c["quantity"]["name"]](Profiles(y), **c["quantity"]["args"])
+        assert RELATIONS[c["relation"]["type"]](m, **rel).verdict == want
