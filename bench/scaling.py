@@ -58,10 +58,15 @@ def bench(cfg_path, steps, repeat, cpu, warm):
     if r.returncode != 0:
         sys.exit(f"scaling: {' '.join(cmd)} failed:\n{r.stderr[-3000:]}")
     rounds = [float(x) for x in re.findall(r"round \d+: [0-9.]+ s cpu, [0-9.]+ s wall, ([0-9.]+) ns", r.stderr)]
+    # The work each round did: force-pass entries per disk and table rebuilds (a state still
+    # agitated by a fast compression rebuilds far more often than a settled one of any size).
+    work = [(float(e), int(b)) for e, b in
+            re.findall(r"\(([0-9.]+) in the force pass\), (\d+) rebuilds", r.stderr)]
     prep = re.search(r"prepared in ([0-9.]+) s cpu", r.stderr)
     disks = int(re.search(r"disks (\d+)", r.stdout).group(1))
     contacts = float(re.search(r"contacts_per_disk ([0-9.]+)", r.stdout).group(1))
     return {"disks": disks, "ns": rounds, "ns_min": min(rounds), "contacts_per_disk": contacts,
+            "pass_entries_per_disk": [e for e, _ in work], "rebuilds": [b for _, b in work],
             "prep_cpu_s": float(prep.group(1)) if prep else None}
 
 
@@ -104,7 +109,8 @@ def main():
         r = bench(cfg, steps, a.repeat, a.cpu, a.warm)
         r.update({"requested": n, "outer_radius": outer_radius(n), "steps": steps, "load": os.getloadavg()[0]})
         line = (f"N = {r['disks']:8d} (R_out {r['outer_radius']:.3f} m, {r['contacts_per_disk']:.2f} contacts per disk): "
-                f"{r['ns_min']:.2f} ns per particle-step (min of {a.repeat} x {steps} steps; all {r['ns']})")
+                f"{r['ns_min']:.2f} ns per particle-step (min of {a.repeat} x {steps} steps; all {r['ns']}; "
+                f"force-pass entries per disk {r['pass_entries_per_disk']}, rebuilds {r['rebuilds']})")
         if n in pairs:
             both = side_by_side(cfg, steps, a.repeat, a.warm)
             r["side_by_side_ns"] = both
