@@ -40,6 +40,8 @@ add_library(shearcell_core STATIC
   kernel/src/model/walls.cpp
   kernel/src/numerics/neighbor.cpp
   kernel/src/run/scene.cpp
+  kernel/src/run/scene_couette.cpp
+  kernel/src/run/scene_particles.cpp
   kernel/src/run/stepper.cpp
   kernel/src/run/simulation.cpp
   kernel/src/io/h5md_writer.cpp

@@ -40,7 +40,7 @@ inline std::pair<double, double> collide_at(double phase, const nlohmann::json& 
   World& w = sim.world();
   if (exact) {
     const double m = w.d.mass[0] * w.d.mass[1] / (w.d.mass[0] + w.d.mass[1]);
-    *exact = head_on(w.cfg.normal_law, w.cfg.law.k_n, w.cfg.law.gamma_n, m);
+    *exact = exact_collision(w.cfg.laws, w.cfg.law, m, 2 * v0);
   }
   sim.init();
   auto overlap = [&] { return ai + aj - std::hypot(w.d.x[1] - w.d.x[0], w.d.y[1] - w.d.y[0]); };

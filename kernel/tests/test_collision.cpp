@@ -39,7 +39,7 @@ Measured collide(double e_n, double tc_over_dt, const char* law = "paper", const
   EXPECT_GT(t_out, 0) << "the disks never separated";
   const double v_after = w.d.vx[1] - w.d.vx[0];  // no force after separation: half-step = full-step
   const Config& c = w.cfg;
-  return {t_out - t_in, v_after / (2 * v0), head_on(c.normal_law, c.law.k_n, c.law.gamma_n, kSmallMass / 2)};
+  return {t_out - t_in, v_after / (2 * v0), exact_collision(c.laws, c.law, kSmallMass / 2, 2 * v0)};
 }
 
 void expect_collision(double e_n, double tc_over_dt, double tol_e, double tol_t, const char* law = "paper") {
@@ -73,17 +73,21 @@ TEST(HeadOn, NearlyPlasticRestitution001) { expect_collision(0.01, 60, 0.03, 0.0
 TEST(HeadOn, NearlyElasticRestitution099) { expect_collision(0.99, 60, 0.002, 0.02); }
 
 TEST(HeadOn, AnalyticSolutionReducesToTheOscillatorWithoutDamping) {
-  const Collision a = head_on(NormalLaw::Paper, 352.1, 0.0, 1e-4);
+  ContactParams p;
+  p.k_n = 352.1;
+  p.gamma_n = 0;
+  const Collision a = LinearSpring::exact<PaperDashpot>(p, 1e-4, 0.01);
   EXPECT_NEAR(a.t_c, M_PI * std::sqrt(1e-4 / 352.1), 1e-15);
   EXPECT_DOUBLE_EQ(a.e_n, 1.0);
 }
 
 TEST(HeadOn, TableTwoParametersGiveThePapersNumbers) {
   // k_n = 352.1 N/m, gamma_n = 0.19 kg/s, two small disks with m = G/g.
-  const Collision lin = linear_oscillator(352.1, 0.19, kSmallMass / 2);
+  const Collision lin = LinearSpring::oscillator(352.1, 0.19, kSmallMass / 2);
   EXPECT_NEAR(lin.t_c, 2.45e-3, 0.01e-3);
   EXPECT_NEAR(lin.e_n, 0.28, 0.005);
-  EXPECT_NEAR(gamma_for_restitution(352.1, lin.e_n, kSmallMass / 2), 0.19, 1e-12);
+  ContactParams p;
+  EXPECT_NEAR(LinearSpring::gamma_for<PaperDashpot>(p, lin.e_n, kSmallMass / 2, 0.02), 0.19, 1e-12);
 }
 
 // Every integrator against the same analytic collision. Measured at t_c/dt = 60, e_n = 0.3:

@@ -102,3 +102,77 @@ TEST(Cli, MalformedJsonExitsTwo) {
   const int status = std::system((std::string(SHEARCELL_BIN) + " validate " + cfg.string() + " 2>/dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
 }
+
+// The t_c/dt bound and the damping check hold for every pair the scene can form (#10):
+// explicit masses, every species pair, disk-wall and disk-bump contacts.
+namespace {
+json two_particles(double m0, json contact = json::object(), json walls = nullptr) {
+  json ps = json::array({{{"position", {-0.004, 0}}, {"radius", 0.00371}, {"mass", m0}, {"velocity", {0.01, 0}}},
+                         {{"position", {0.004, 0}}, {"radius", 0.00371}}});
+  json j = {{"scene", "particles"}, {"particles", ps}, {"contact", contact}, {"protocol", {{"shear_time", 0.1}}},
+            {"output", {{"snapshots", {{"count", 0}}}}}};
+  if (!walls.is_null()) j["walls"] = walls;
+  return j;
+}
+}  // namespace
+
+// dt resolves the shortest contact the scene can form; a given dt that does not is refused
+// naming the pair and the key that makes it light.
+TEST(Config, ExplicitMassSetsTheTimeStep) {
+  // Undamped, so not overdamped: a 1e-9 kg disk's contact lasts a few microseconds.
+  const Config c = parse_config(two_particles(1e-9, {{"gamma_n", 0.0}}));
+  EXPECT_EQ(c.derived["tc_over_dt_pair"], "particles[0]-particles[1]");
+  const double small = 0.0036 / 9.81;  // Table II: G / g
+  const double m = 1e-9 * small / (1e-9 + small);
+  EXPECT_NEAR(c.dt / (LinearSpring::oscillator(352.1, 0.0, m).t_c / 60), 1.0, 1e-12);
+  const double table_ii_dt = parse_config(json::object()).dt;
+  json j = two_particles(1e-9, {{"gamma_n", 0.0}});
+  j["numerics"] = {{"dt", table_ii_dt}};
+  expect_error(j, "numerics.dt", "particles[0]-particles[1]");
+  expect_error(j, "numerics.dt", "set by particles[0].mass");
+}
+TEST(Config, ExplicitMassOverdamped) {
+  // Table II's gamma_n overdamps a 1e-20 kg disk: no collision at all.
+  expect_error(two_particles(1e-20), "particles[0].mass", "critical damping");
+  expect_error(two_particles(1e-20), "particles[0].mass", "for particles[0]-particles[1]");
+}
+TEST(Config, ExplicitMassTooLightAgainstTheWall) {
+  // One light disk inside the rings: only its wall contact can be short.
+  json j = two_particles(1e-9, {{"gamma_n", 0.0}},
+                         {{"enabled", true}, {"inner", {{"radius", 0.05}}}, {"outer", {{"radius", 0.1}}}});
+  j["particles"] = json::array({{{"position", {0.07, 0}}, {"radius", 0.00371}, {"mass", 1e-9}}});
+  EXPECT_EQ(parse_config(j).derived["tc_over_dt_pair"], "particles[0]-wall");
+  j["numerics"] = {{"dt", parse_config(json::object()).dt}};
+  expect_error(j, "numerics.dt", "particles[0]-wall");
+  expect_error(j, "numerics.dt", "set by particles[0].mass");
+}
+TEST(Config, LightSpeciesTooLightForTheTimeStep) {
+  // A species 1000 times lighter than Table II's small disks: its own pair is the shortest.
+  json j = {{"species", {{{"count", 2511}}, {{"count", 40}, {"weight", 5e-6}}}}, {"contact", {{"gamma_n", 0.0}}}};
+  EXPECT_EQ(parse_config(j).derived["tc_over_dt_pair"], "large-large");
+  j["numerics"] = {{"dt", parse_config(json::object()).dt}};
+  expect_error(j, "numerics.dt", "t_c of large-large");
+  expect_error(j, "numerics.dt", "set by species[1].weight");
+}
+TEST(Config, HeavierPairsPassTheBound) {
+  // Table II: every pair is at least as long as the species-0 pair dt comes from.
+  EXPECT_EQ(error_of(json::object()), "");
+  EXPECT_EQ(error_of(two_particles(0.01)), "");
+}
+TEST(Config, DerivedDiskCountZero) {
+  expect_error({{"fill", {{"phi", 1e-4}}}}, "fill.phi", "leaves no disks");
+}
+
+TEST(Cli, TooLightParticleExitsTwoWithTheKey) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto cfg = dir / "shearcell_light.json", err = dir / "shearcell_light.err", out = dir / "shearcell_light.h5";
+  std::ofstream(cfg) << two_particles(1e-20).dump();
+  std::filesystem::remove(out);
+  const std::string cmd = std::string(SHEARCELL_BIN) + " run " + cfg.string() + " -o " + out.string() + " 2> " + err.string();
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in(err);
+  const std::string msg((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(msg.find("particles[0].mass: "), std::string::npos) << msg;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}

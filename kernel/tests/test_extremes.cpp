@@ -167,7 +167,7 @@ TEST(Extremes, DissipationNeverAddsEnergyAtEitherRestitution) {
 // The paper's t_c = pi / omega has no real omega above critical damping, and dt derives from
 // it: the kernel refuses before any step (exit 2), naming the key.
 TEST(Extremes, OverdampedContactIsRefusedBeforeAnyStep) {
-  const double critical = critical_damping(352.1, kSmallMass / 2);
+  const double critical = 2 * std::sqrt(352.1 * kSmallMass / 2);  // 2 sqrt(k_n m_eff)
   const Cli r = run_cli(small_cell({{"contact", {{"gamma_n", 3 * critical}}}}), "overdamped");
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("contact.gamma_n"), std::string::npos) << r.err;
@@ -400,9 +400,9 @@ TEST(Extremes, TimeStepResolvesTheLightestPairInAnyOrder) {
   nlohmann::json light = particles_config({{-0.01, 0}, {0.01, 0}}, {{"tangential_law", "none"}}, 0.1);
   light["particles"][0]["mass"] = kSmallMass / 4;
   const Config c = parse_config(light);
-  const Collision lin = linear_oscillator(352.1, 0.19, kSmallMass / 4 * kSmallMass / (kSmallMass / 4 + kSmallMass));
+  const Collision lin = LinearSpring::oscillator(352.1, 0.19, kSmallMass / 4 * kSmallMass / (kSmallMass / 4 + kSmallMass));
   EXPECT_NEAR(c.dt, lin.t_c / 60, 1e-15);
-  EXPECT_EQ(c.derived["tc_over_dt_pair"], "the two lightest particles");
+  EXPECT_EQ(c.derived["tc_over_dt_pair"], "particles[0]-particles[1]");
 }
 
 // ---- disks started overlapping --------------------------------------------------------------

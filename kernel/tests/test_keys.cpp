@@ -10,6 +10,8 @@
 
 #include "io/config.hpp"
 #include "io/keys.hpp"
+#include "numerics/integrators.hpp"
+#include "run/scenes.hpp"
 
 using namespace shearcell;
 using nlohmann::json;
@@ -237,4 +239,32 @@ TEST(Keys, UnknownKeysAreNamedFirst) {
   EXPECT_EQ(m, "walls.inner.raduis: unknown key");
   const std::string e = error_of({{"species", {{{"diameter", 0.01}, {"colour", "red"}}}}});
   EXPECT_EQ(e, "species[0].colour: unknown key");
+}
+
+// The keys that pick a law, an integrator or a scene offer exactly the types of their lists,
+// in order, with each type's name and doc (the list is the one place to add one).
+TEST(Keys, ChoicesOfLawsIntegratorsAndScenesAreTheirLists) {
+  auto expect_list = [](const std::string& key, const std::vector<std::pair<std::string, std::string>>& list) {
+    const Key& k = config_key(key);
+    ASSERT_EQ(k.choices.size(), list.size()) << key;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      EXPECT_EQ(k.choices[i].name, list[i].first) << key;
+      EXPECT_EQ(k.choices[i].doc, list[i].second) << key;
+      // and choosing it selects that index
+      json j = with(key, list[i].first);
+      if (list[i].first == "particles") j["particles"] = json::array({{{"position", {0.0, 0.0}}, {"radius", 0.00371}}});
+      const Config c = parse_config(j);
+      const std::size_t chosen = key == "numerics.integrator"  ? c.integrator
+                                 : key == "contact.elastic_law" ? c.laws.elastic
+                                 : key == "contact.normal_law"  ? c.laws.damping
+                                 : key == "contact.tangential_law" ? c.laws.tangential
+                                                                   : c.scene;
+      EXPECT_EQ(chosen, i) << key << " = " << list[i].first;
+    }
+  };
+  expect_list("numerics.integrator", names_of(Integrators{}));
+  expect_list("contact.elastic_law", names_of(ElasticLaws{}));
+  expect_list("contact.normal_law", names_of(DampingLaws{}));
+  expect_list("contact.tangential_law", names_of(TangentialLaws{}));
+  expect_list("scene", names_of(Scenes{}));
 }

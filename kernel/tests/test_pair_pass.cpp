@@ -54,8 +54,9 @@ Case make_case() {
   return c;
 }
 
-template <NormalLaw NL, TangentialLaw TL>
+template <class E, class D, class T>
 void expect_same_bits() {
+  using L = Law<E, D, T>;
   Case c = make_case();
   ContactParams p;
   p.k_t = 0.5 * p.k_n;
@@ -63,11 +64,11 @@ void expect_same_bits() {
   std::vector<PackedForce> fa(c.disk.size(), PackedForce{}), fb = fa;
   std::vector<double> ha = c.hist, hb = c.hist;
   std::vector<PairRecord> ra, rb;
-  const double ma = pair_pass<NL, TL>(p, mu, dt, c.disk.data(), fa.data(), c.row.data(), c.nbr.data(), ha.data(),
+  const double ma = pair_pass<L>(p, mu, dt, c.disk.data(), fa.data(), c.row.data(), c.nbr.data(), ha.data(),
                                       c.row.size(), [&](const PairRecord& r) { ra.push_back(r); });
   double mb = -1e300;
   for (std::size_t k = 0; k < c.row.size(); ++k)
-    mb = vmax(mb, pair_detail::one_pair<NL, TL>(p, mu, dt, c.disk.data(), fb.data(), c.row[k], c.nbr[k], &hb[k],
+    mb = vmax(mb, pair_detail::one_pair<L>(p, mu, dt, c.disk.data(), fb.data(), c.row[k], c.nbr[k], &hb[k],
                                                 [&](const PairRecord& r) { rb.push_back(r); }));
   EXPECT_EQ(ma, mb);
   ASSERT_EQ(ra.size(), rb.size());
@@ -75,7 +76,7 @@ void expect_same_bits() {
   EXPECT_LT(ra.size(), c.row.size()) << "and some that do not touch";
   EXPECT_EQ(std::memcmp(ra.data(), rb.data(), ra.size() * sizeof(PairRecord)), 0);
   EXPECT_EQ(std::memcmp(fa.data(), fb.data(), fa.size() * sizeof(PackedForce)), 0);
-  if (TL == TangentialLaw::Spring) {
+  if (L::has_history) {
     EXPECT_EQ(std::memcmp(ha.data(), hb.data(), ha.size() * sizeof(double)), 0);
   }
   double sum = 0;
@@ -89,10 +90,14 @@ TEST(PairPass, FourWideEqualsOneAtATimeBitForBit) {
 #if !defined(SHEARCELL_SIMD4)
   GTEST_SKIP() << "built without AVX2: only the scalar form exists";
 #endif
-  expect_same_bits<NormalLaw::Paper, TangentialLaw::Regularized>();
-  expect_same_bits<NormalLaw::Paper, TangentialLaw::Coulomb>();
-  expect_same_bits<NormalLaw::Paper, TangentialLaw::Spring>();
-  expect_same_bits<NormalLaw::Paper, TangentialLaw::None>();
-  expect_same_bits<NormalLaw::Clamp, TangentialLaw::Regularized>();
-  expect_same_bits<NormalLaw::Clamp, TangentialLaw::Spring>();
+  // Every law of the three lists (model/laws/laws.hpp), in every combination.
+  for_each_type(ElasticLaws{}, [](auto e) {
+    for_each_type(DampingLaws{}, [](auto d) {
+      for_each_type(TangentialLaws{}, [](auto t) {
+        SCOPED_TRACE(std::string(decltype(e)::type::name) + "/" + decltype(d)::type::name + "/" +
+                     decltype(t)::type::name);
+        expect_same_bits<typename decltype(e)::type, typename decltype(d)::type, typename decltype(t)::type>();
+      });
+    });
+  });
 }

@@ -32,10 +32,11 @@ properties:
     description: "the contact law (Eqs. 1-6)"
     default: {}
     properties:
-      normal_law: {enum: ["paper", "clamp"], description: "the dashpot's rule where the normal force would attract", default: "paper"}
-      k_n: {type: "number", exclusiveMinimum: 0.0, description: "normal stiffness, Eq. 1", x-unit: "N m-1", default: 352.1}
+      elastic_law: {enum: ["linear"], description: "the elastic normal force", default: "linear"}
+      normal_law: {enum: ["paper", "clamp"], description: "the normal dashpot, and its rule where the normal force would attract", default: "paper"}
+      k_n: {type: "number", exclusiveMinimum: 0.0, description: "normal stiffness, Eq. 1", x-unit: "N m-1 (linear)", default: 352.1}
       gamma_n: {type: "number", minimum: 0.0, description: "normal damping, Eq. 2", x-unit: "kg s-1", default: 0.19, x-exclusive-with: "contact.e_n"}
-      e_n: {type: ["number", "null"], exclusiveMinimum: 0.0, maximum: 1.0, description: "restitution of a species-0 pair, from which gamma_n is derived (the paper's formula)", default: null, x-absent: "contact.gamma_n applies", x-exclusive-with: "contact.gamma_n", x-resolved: "omitted: contact.gamma_n carries the resolved value"}
+      e_n: {type: ["number", "null"], exclusiveMinimum: 0.0, maximum: 1.0, description: "restitution of a species-0 pair, from which gamma_n is derived (linear law: the paper's formula; a law whose t_c depends on the speed: its exact collision at the scene's impact speed)", default: null, x-absent: "contact.gamma_n applies", x-exclusive-with: "contact.gamma_n", x-resolved: "omitted: contact.gamma_n carries the resolved value"}
       tangential_law: {enum: ["none", "regularized", "coulomb", "spring"], description: "the tangential force", default: "regularized"}
       gamma_t: {type: "number", minimum: 0.0, description: "tangential damping of the regularized law, Eq. 4", x-unit: "kg s-1", default: 0.15}
       alpha: {type: "number", minimum: 0.0, description: "k_t = alpha k_n, Eq. 5 (spring law only, which needs alpha > 0)", default: 0.5}
@@ -56,7 +57,7 @@ properties:
     description: "the two rings"
     default: {}
     properties:
-      enabled: {type: ["boolean", "null"], description: "both rings present", default: null, x-default: "true for couette (which needs them), false for particles"}
+      enabled: {type: ["boolean", "null"], description: "both rings present", default: null, x-default: "couette: true, particles: false"}
       inner:
         type: "object"
         additionalProperties: false
@@ -123,7 +124,7 @@ properties:
         description: "snapshot schedule, times after the start of shear"
         default: {}
         properties:
-          start: {type: ["number", "null"], minimum: 0.0, description: "first snapshot", x-unit: "s", default: null, x-default: "62.8 (couette: after one revolution), 0 (particles)"}
+          start: {type: ["number", "null"], minimum: 0.0, description: "first snapshot", x-unit: "s", default: null, x-default: "couette: 62.8, particles: 0.0"}
           interval: {type: "number", exclusiveMinimum: 0.0, description: "between snapshots, at least dt", x-unit: "s", default: 0.2}
           count: {type: "integer", minimum: 0, maximum: 2147483647, description: "number of snapshots, the last before the end of shear", default: 300}
       contacts: {type: "boolean", description: "write the contact list at each snapshot", default: false}

@@ -9,6 +9,7 @@
 
 #include "io/binary_io.hpp"
 #include "io/os_file.hpp"
+#include "model/derived.hpp"
 
 namespace shearcell {
 
@@ -112,7 +113,7 @@ CheckpointShape checkpoint_shape(const World& w, std::size_t integrator_state, l
   CheckpointShape s;
   s.disks = w.d.n;
   s.bumps = w.b.n;
-  s.history = w.cfg.tangential_law == TangentialLaw::Spring;
+  s.history = has_history(w.cfg.laws);
   s.contacts = w.cfg.write_contacts;
   s.integrator_state = integrator_state;
   s.max_step = max_step;

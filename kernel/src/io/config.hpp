@@ -8,7 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/contact_law.hpp"
+#include "model/laws/laws.hpp"
+#include "model/walls.hpp"
 
 namespace shearcell {
 
@@ -17,8 +18,6 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Scene { Couette, Particles };
-enum class Integrator { Verlet, Gear, Euler };
 enum class MassModel { Weight, Density };
 
 struct Species {
@@ -28,28 +27,19 @@ struct Species {
   int count;
 };
 
-struct RingConfig {
-  double radius;
-  double omega;
-  double bump_radius = 1e-3;
-  double bump_spacing = 5e-3;
-  double bump_offset = 0.0;
-};
-
 struct ParticleSpec {
   double x, y, vx = 0, vy = 0, spin = 0, radius, mass = 0;  // mass 0: from the mass model
   int species = 0;
 };
 
 struct Config {
-  Scene scene = Scene::Couette;
+  std::size_t scene = 0;  // index into Scenes (run/scenes.hpp)
   std::uint64_t seed = 1;
   std::vector<Species> species;
   MassModel mass_model = MassModel::Weight;
   double density = 1060, height = 0.006, gravity = 9.81;
 
-  NormalLaw normal_law = NormalLaw::Paper;
-  TangentialLaw tangential_law = TangentialLaw::Regularized;
+  LawChoice laws;             // indices into the law lists of model/laws/laws.hpp
   ContactParams law;          // k_t filled from alpha
   double alpha = 0.5;
   double e_n_requested = -1;  // < 0: gamma_n given
@@ -71,7 +61,7 @@ struct Config {
 
   double dt = 0;               // resolved
   double tc_over_dt = 60;
-  Integrator integrator = Integrator::Verlet;
+  std::size_t integrator = 0;  // index into Integrators (numerics/integrators.hpp)
   double skin = 0;             // resolved: 0.1 d_small
   double near_skin = 0;        // resolved: skin / 40
   double max_overlap_fraction = 0.5;

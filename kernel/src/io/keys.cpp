@@ -5,6 +5,10 @@
 
 #include "io/config.hpp"
 #include "io/key_builder.hpp"
+#include "model/laws/laws.hpp"
+#include "numerics/integrators.hpp"
+#include "run/scene.hpp"
+#include "run/scenes.hpp"
 
 namespace shearcell {
 
@@ -12,6 +16,34 @@ namespace {
 
 using namespace keydef;
 using nlohmann::json;
+
+// The choices of a key that picks one type of a list (laws, integrators).
+template <class List>
+std::vector<KeyChoice> choices_of(List list) {
+  std::vector<KeyChoice> out;
+  for (const auto& [name, doc] : names_of(list)) out.push_back({name, doc});
+  return out;
+}
+
+// A per-scene default, for the docs: "couette: true, particles: false".
+template <class F>
+std::string per_scene(F f) {
+  std::string out;
+  for_each_type(Scenes{}, [&](auto t) {
+    static const typename decltype(t)::type scene;
+    out += (out.empty() ? "" : ", ") + std::string(decltype(t)::type::name) + ": " + f(static_cast<const Scene&>(scene));
+  });
+  return out;
+}
+
+// k_n's unit under each elastic law.
+std::string stiffness_unit() {
+  std::string u;
+  for_each_type(ElasticLaws{}, [&](auto e) {
+    u += (u.empty() ? "" : ", ") + std::string(decltype(e)::type::unit) + " (" + decltype(e)::type::name + ")";
+  });
+  return u;
+}
 
 // Table II's two species, the defaults of species[0] and species[1].
 const Species kTableII[2] = {{"small", 7.42e-3, 0.0036, 2511}, {"large", 8.99e-3, 0.005, 400}};
@@ -46,9 +78,7 @@ std::vector<Key> ring_keys(const std::string& ring, double radius, double omega,
 
 std::vector<Key> make_table() {
   std::vector<Key> t = {
-      choice("scene", {{"couette", "the paper's Couette cell: lattice fill, compression, shear"},
-                       {"particles", "disks listed in `particles`, rings only with walls.enabled"}},
-             FIELD(c.scene))
+      choice("scene", choices_of(Scenes{}), FIELD(c.scene))
           .def("couette").doc("what is simulated"),
       integer("seed", FIELD(c.seed)).def(1).ge(0).le(9007199254740991.0)
           .doc("seeds the species order and the initial velocities (a run is deterministic)"),
@@ -87,23 +117,19 @@ std::vector<Key> make_table() {
           .doc("g, for m = G/g and the bottom friction"),
 
       object("contact", "the contact law (Eqs. 1-6)"),
-      choice("contact.normal_law",
-             {{"paper", "where k_n delta + gamma_n v_n would attract, drop the dashpot (f_n = k_n delta)"},
-              {"clamp", "where it would attract, f_n = 0"}},
-             FIELD(c.normal_law))
-          .def("paper").doc("the dashpot's rule where the normal force would attract"),
-      number("contact.k_n", FIELD(c.law.k_n)).unit("N m-1").def(352.1).gt(0).doc("normal stiffness, Eq. 1"),
+      choice("contact.elastic_law", choices_of(ElasticLaws{}), FIELD(c.laws.elastic))
+          .def("linear").doc("the elastic normal force"),
+      choice("contact.normal_law", choices_of(DampingLaws{}), FIELD(c.laws.damping))
+          .def("paper").doc("the normal dashpot, and its rule where the normal force would attract"),
+      number("contact.k_n", FIELD(c.law.k_n)).unit(stiffness_unit()).def(352.1).gt(0)
+          .doc("normal stiffness, Eq. 1"),
       number("contact.gamma_n", FIELD(c.law.gamma_n)).unit("kg s-1").def(0.19).ge(0)
           .doc("normal damping, Eq. 2"),
       number("contact.e_n", FIELD(c.e_n_requested)).gt(0).le(1)
           .absent("contact.gamma_n applies").exclusive("contact.gamma_n").omit()
-          .doc("restitution of a species-0 pair, from which gamma_n is derived (the paper's formula)"),
-      choice("contact.tangential_law",
-             {{"none", "no tangential force"},
-              {"regularized", "Eq. 4: f_t = -sign(v_t) min(gamma_t |v_t|, mu f_n)"},
-              {"coulomb", "Eq. 3: f_t = -sign(v_t) mu f_n"},
-              {"spring", "Eqs. 5-6: a tangential spring k_t = alpha k_n capped at mu f_n (Cundall-Strack)"}},
-             FIELD(c.tangential_law))
+          .doc("restitution of a species-0 pair, from which gamma_n is derived (linear law: the paper's formula; "
+               "a law whose t_c depends on the speed: its exact collision at the scene's impact speed)"),
+      choice("contact.tangential_law", choices_of(TangentialLaws{}), FIELD(c.laws.tangential))
           .def("regularized").doc("the tangential force"),
       number("contact.gamma_t", FIELD(c.law.gamma_t)).unit("kg s-1").def(0.15).ge(0)
           .doc("tangential damping of the regularized law, Eq. 4"),
@@ -120,8 +146,8 @@ std::vector<Key> make_table() {
 
       object("walls", "the two rings"),
       boolean("walls.enabled", FIELD(c.walls_enabled))
-          .derived("true for couette (which needs them), false for particles",
-                   [](const Config& c, std::size_t) -> json { return c.scene == Scene::Couette; })
+          .derived(per_scene([](const Scene& s) { return s.walls_by_default() ? "true" : "false"; }),
+                   [](const Config& c, std::size_t) -> json { return scene_of(c).walls_by_default(); })
           .doc("both rings present"),
   };
   for (auto& k : ring_keys("inner", 0.1032, 0.1, "the inner ring (rotating in the paper)")) t.push_back(k);
@@ -165,11 +191,7 @@ std::vector<Key> make_table() {
       number("numerics.tc_over_dt", FIELD(c.tc_over_dt)).def(60.0).ge(10).omit()
           .doc("dt = t_c / tc_over_dt, t_c of the shortest contact (the lightest pair of disks, or a disk and a "
                "wall); at least 10, and 20 with gear (docs/accuracy.md)"),
-      choice("numerics.integrator",
-             {{"verlet", "velocity Verlet (the paper's); damping and friction see the velocity predicted to full step"},
-              {"gear", "Gear 5-value predictor-corrector"},
-              {"euler", "symplectic Euler"}},
-             FIELD(c.integrator))
+      choice("numerics.integrator", choices_of(Integrators{}), FIELD(c.integrator))
           .def("verlet").doc("the time integrator"),
       number("numerics.skin", FIELD(c.skin)).unit("m").gt(0)
           .derived("0.1 species[0].diameter",
@@ -185,8 +207,8 @@ std::vector<Key> make_table() {
       object("output", "what the run writes"),
       object("output.snapshots", "snapshot schedule, times after the start of shear"),
       number("output.snapshots.start", FIELD(c.snap_start)).unit("s").ge(0)
-          .derived("62.8 (couette: after one revolution), 0 (particles)",
-                   [](const Config& c, std::size_t) -> json { return c.scene == Scene::Couette ? 62.8 : 0.0; })
+          .derived(per_scene([](const Scene& s) { return json(s.snapshot_start_default()).dump(); }),
+                   [](const Config& c, std::size_t) -> json { return scene_of(c).snapshot_start_default(); })
           .doc("first snapshot"),
       number("output.snapshots.interval", FIELD(c.snap_interval)).unit("s").def(0.2).gt(0)
           .doc("between snapshots, at least dt"),

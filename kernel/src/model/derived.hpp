@@ -1,25 +1,23 @@
-// Contact time and restitution of the linear spring-dashpot (Sec. II): the paper's
-// formulas for the free damped oscillator, and the exact values for the normal law in use
-// (a contact ends when the overlap closes, and the law never attracts).
+// What the chosen contact law gives a head-on collision of reduced mass m at approach speed
+// v (t_c, e_n: the law's closed form, and exact), the gamma_n for a wanted e_n, and the
+// law's other properties, for the law a config chose (LawChoice): a dispatch over the lists
+// of model/laws/laws.hpp, so adding a law needs nothing here.
 #pragma once
-#include "model/contact_law.hpp"
+#include <string>
+
+#include "model/laws/laws.hpp"
 
 namespace shearcell {
 
-struct Collision {
-  double t_c;
-  double e_n;
-};
-
-// Paper: omega = sqrt(k/m - (gamma/2m)^2), t_c = pi / omega, e_n = exp(-gamma t_c / 2m).
-Collision linear_oscillator(double k_n, double gamma_n, double m_eff);
-
-// Exact head-on collision under the given normal law (analytic, piecewise).
-Collision head_on(NormalLaw law, double k_n, double gamma_n, double m_eff);
-
-// gamma_n that gives restitution e under the paper's formula.
-double gamma_for_restitution(double k_n, double e, double m_eff);
-
-inline double critical_damping(double k_n, double m_eff) { return 2.0 * std::sqrt(k_n * m_eff); }
+Collision formula_collision(const LawChoice& l, const ContactParams& p, double m, double v);
+Collision exact_collision(const LawChoice& l, const ContactParams& p, double m, double v);
+double gamma_for_restitution(const LawChoice& l, const ContactParams& p, double e, double m, double v);
+// Why the normal law gives no collision for reduced mass m ("" when it does).
+std::string collision_check(const LawChoice& l, const ContactParams& p, double m);
+// Why the tangential law's parameters are unusable ("key: reason"; "" when they are fine).
+std::string tangential_check(const LawChoice& l, const ContactParams& p);
+bool has_history(const LawChoice& l);
+bool speed_dependent(const LawChoice& l);  // t_c depends on the impact speed
+double elastic_energy(const LawChoice& l, const ContactParams& p, double delta);
 
 }  // namespace shearcell

@@ -4,9 +4,16 @@
 #pragma once
 #include <vector>
 
-#include "io/config.hpp"
-
 namespace shearcell {
+
+// A ring's parameters (keys walls.inner.*, walls.outer.*).
+struct RingConfig {
+  double radius;
+  double omega;
+  double bump_radius = 1e-3;
+  double bump_spacing = 5e-3;
+  double bump_offset = 0.0;
+};
 
 struct Ring {
   double radius = 0;      // current radius of the smooth cylinder

@@ -12,37 +12,80 @@
 //    higher derivatives), with Gear's 5-value corrector constants for velocity-dependent
 //    forces (19/90, 3/4, 1, 1/2, 1/12); 19/120 in place of 19/90 is the set for forces of
 //    the positions alone. (3/16, 251/360, 1, 11/18, 1/6, 1/60) belong to the 6-value scheme.
+//
+// The list `Integrators` (below) drives the choices of numerics.integrator and
+// make_integrator; adding one is a class here and an entry in the list. An integrator is
+// called through its interface once per step (never per disk or contact).
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
 
-#include "run/world.hpp"
+#include "model/state.hpp"
+#include "numerics/neighbor.hpp"
+#include "numerics/pair_pass.hpp"
+#include "numerics/type_list.hpp"
 
 namespace shearcell {
 
-struct Disks;
+// What an integrator moves: the disks, with the packed copy of them the pair pass reads and
+// the neighbour search's displacement bookkeeping.
+struct Motion {
+  Disks& d;
+  PairScratch& pairs;
+  NeighborSearch& search;
+  double dt;
+};
+// What it reads to report full-step velocities.
+struct MotionView {
+  const Disks& d;
+  double dt;
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual void init(Motion w) = 0;     // forces at t = 0 are computed
+  virtual void pre(Motion w) = 0;      // before the forces of a step
+  virtual void post(Motion w) = 0;     // after them (a snapshot is taken after post)
+  virtual void advance(Motion w) = 0;  // to the next step
+  virtual double out_v(MotionView w, std::size_t i, int c) const = 0;  // full-step velocity (c: 0 x, 1 y)
+  virtual double out_w(MotionView w, std::size_t i) const = 0;
+  virtual std::vector<double> state() const = 0;  // what a checkpoint carries
+  virtual void restore(const std::vector<double>& s) = 0;
+};
+
 inline void copy_velocities(Disks& d);
 
-struct VerletIntegrator {
+class VerletIntegrator final : public Integrator {
+ public:
   static constexpr const char* name = "verlet";
+  static constexpr std::size_t state_per_disk = 0;  // numbers per disk in state()
+  // The least t_c/dt it resolves (docs/accuracy.md, "The extremes"): below it a head-on
+  // collision's e_n is off by more than 15% at some contact phase, and the test cells go
+  // unstable below 6.
+  static constexpr double min_tc_over_dt = 10;
+  static constexpr const char* doc =
+      "velocity Verlet (the paper's); damping and friction see the velocity predicted to full step";
   explicit VerletIntegrator(bool predict = true) : predict_(predict) {}
-  void init(World& w) {  // forces at t = 0 already computed: v(0) -> v(-dt/2)
+  void init(Motion w) override {  // forces at t = 0 already computed: v(0) -> v(-dt/2)
     kick(w, -0.5);
   }
-  void pre(World&) {}
-  void post(World&) {}
-  double out_v(const World& w, std::size_t i, int c) const {
+  void pre(Motion) override {}
+  void post(Motion) override {}
+  double out_v(MotionView w, std::size_t i, int c) const override {
     const double* v = c == 0 ? w.d.vx.data() : w.d.vy.data();
     const double* f = c == 0 ? w.d.fx.data() : w.d.fy.data();
     return v[i] + 0.5 * w.dt * f[i] * w.d.inv_mass[i];
   }
-  double out_w(const World& w, std::size_t i) const {
+  double out_w(MotionView w, std::size_t i) const override {
     return w.d.w[i] + 0.5 * w.dt * w.d.tq[i] * w.d.inv_inertia[i];
   }
   // Kick, drift and prediction in one pass, which also writes the packed copy the next
   // force pass reads (pair_pass.hpp), so that pass need not read the arrays again.
-  void advance(World& w) {
+  void advance(Motion w) override {
     Disks& d = w.d;
     const double dt = w.dt, hdt = 0.5 * dt;
     double* __restrict x = d.x.data();
@@ -107,7 +150,7 @@ struct VerletIntegrator {
     w.pairs.disk_valid = true;
     w.search.add_disk_motion(std::sqrt(vmax2) * dt);
   }
-  void kick(World& w, double frac) {
+  void kick(Motion w, double frac) {
     Disks& d = w.d;
     for (std::size_t i = 0; i < d.n; ++i) {
       d.vx[i] += frac * w.dt * d.fx[i] * d.inv_mass[i];
@@ -115,8 +158,10 @@ struct VerletIntegrator {
       d.w[i] += frac * w.dt * d.tq[i] * d.inv_inertia[i];
     }
   }
-  std::vector<double> state() const { return {}; }
-  void restore(const std::vector<double>&) {}
+  std::vector<double> state() const override { return {}; }
+  void restore(const std::vector<double>&) override {}
+
+ private:
   bool predict_;
 };
 
@@ -126,24 +171,40 @@ inline void copy_velocities(Disks& d) {
   d.uw = d.w;
 }
 
-struct EulerIntegrator {
+class EulerIntegrator final : public Integrator {
+ public:
   static constexpr const char* name = "euler";
-  void init(World&) {}
-  void pre(World&) {}
-  void post(World&) {}
-  double out_v(const World& w, std::size_t i, int c) const { return c == 0 ? w.d.vx[i] : w.d.vy[i]; }
-  double out_w(const World& w, std::size_t i) const { return w.d.w[i]; }
-  void advance(World& w) { verlet_.advance(w); }  // the same kick-drift pass, no prediction
-  std::vector<double> state() const { return {}; }
-  void restore(const std::vector<double>&) {}
+  static constexpr std::size_t state_per_disk = 0;  // numbers per disk in state()
+  // The least t_c/dt it resolves (docs/accuracy.md, "The extremes"): below it a head-on
+  // collision's e_n is off by more than 15% at some contact phase, and the test cells go
+  // unstable below 4.
+  static constexpr double min_tc_over_dt = 10;
+  static constexpr const char* doc = "symplectic Euler";
+  void init(Motion) override {}
+  void pre(Motion) override {}
+  void post(Motion) override {}
+  double out_v(MotionView w, std::size_t i, int c) const override { return c == 0 ? w.d.vx[i] : w.d.vy[i]; }
+  double out_w(MotionView w, std::size_t i) const override { return w.d.w[i]; }
+  void advance(Motion w) override { verlet_.advance(w); }  // the same kick-drift pass, no prediction
+  std::vector<double> state() const override { return {}; }
+  void restore(const std::vector<double>&) override {}
+
+ private:
   VerletIntegrator verlet_{false};
 };
 
-struct GearIntegrator {
+class GearIntegrator final : public Integrator {
+ public:
   static constexpr const char* name = "gear";
+  static constexpr std::size_t state_per_disk = 9;  // numbers per disk in state()
+  // The least t_c/dt it resolves (docs/accuracy.md, "The extremes"): below it a head-on
+  // collision's e_n is off by more than 15% at some contact phase, and the test cells go
+  // unstable below 20 (its stability interval is about a third of Verlet's).
+  static constexpr double min_tc_over_dt = 20;
+  static constexpr const char* doc = "Gear 5-value predictor-corrector";
   // Higher derivatives, scaled: q2 = a, q3 = da/dt, q4 = d2a/dt2 for x, y and the spin.
   std::vector<double> ax, ay, aw, bx, by, bw, cx, cy, cw;
-  void init(World& w) {
+  void init(Motion w) override {
     const std::size_t n = w.d.n;
     for (auto* v : {&ax, &ay, &aw, &bx, &by, &bw, &cx, &cy, &cw}) v->assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -152,7 +213,7 @@ struct GearIntegrator {
       aw[i] = w.d.tq[i] * w.d.inv_inertia[i];
     }
   }
-  void pre(World& w) {
+  void pre(Motion w) override {
     Disks& d = w.d;
     const double h = w.dt, h2 = h * h / 2, h3 = h * h * h / 6, h4 = h * h * h * h / 24;
     double vmax2 = 0;
@@ -173,7 +234,7 @@ struct GearIntegrator {
     copy_velocities(d);
     w.search.add_disk_motion(std::sqrt(vmax2) * h);
   }
-  void post(World& w) {
+  void post(Motion w) override {
     Disks& d = w.d;
     const double h = w.dt, s = h * h / 2;
     const double k0 = 19.0 / 90 * s, k1 = 3.0 / 4 * s / h, k3 = 1.0 / 2 * s * 6 / (h * h * h),
@@ -193,15 +254,15 @@ struct GearIntegrator {
       fix(unused, d.w[i], aw[i], bw[i], cw[i], d.tq[i] * d.inv_inertia[i], false);
     }
   }
-  double out_v(const World& w, std::size_t i, int c) const { return c == 0 ? w.d.vx[i] : w.d.vy[i]; }
-  double out_w(const World& w, std::size_t i) const { return w.d.w[i]; }
-  void advance(World&) {}
-  std::vector<double> state() const {
+  double out_v(MotionView w, std::size_t i, int c) const override { return c == 0 ? w.d.vx[i] : w.d.vy[i]; }
+  double out_w(MotionView w, std::size_t i) const override { return w.d.w[i]; }
+  void advance(Motion) override {}
+  std::vector<double> state() const override {
     std::vector<double> s;
     for (const auto* v : {&ax, &ay, &aw, &bx, &by, &bw, &cx, &cy, &cw}) s.insert(s.end(), v->begin(), v->end());
     return s;
   }
-  void restore(const std::vector<double>& s) {
+  void restore(const std::vector<double>& s) override {
     const std::size_t n = s.size() / 9;
     std::size_t k = 0;
     for (auto* v : {&ax, &ay, &aw, &bx, &by, &bw, &cx, &cy, &cw}) {
@@ -210,5 +271,25 @@ struct GearIntegrator {
     }
   }
 };
+
+// The integrators, in the order of numerics.integrator's choices; the first is the default.
+using Integrators = TypeList<VerletIntegrator, GearIntegrator, EulerIntegrator>;
+
+// The least t_c/dt integrator i resolves (its min_tc_over_dt), and its name.
+inline double integrator_floor(std::size_t i) {
+  return visit_type(Integrators{}, i, [](auto t) { return decltype(t)::type::min_tc_over_dt; });
+}
+inline std::size_t integrator_state_per_disk(std::size_t i) {
+  return visit_type(Integrators{}, i, [](auto t) { return decltype(t)::type::state_per_disk; });
+}
+inline std::string integrator_name(std::size_t i) {
+  return visit_type(Integrators{}, i, [](auto t) { return std::string(decltype(t)::type::name); });
+}
+
+inline std::unique_ptr<Integrator> make_integrator(std::size_t i) {
+  return visit_type(Integrators{}, i, [](auto t) -> std::unique_ptr<Integrator> {
+    return std::make_unique<typename decltype(t)::type>();
+  });
+}
 
 }  // namespace shearcell

@@ -114,8 +114,8 @@ struct Evaluated {
 };
 
 // The contact of one entry: geometry, law, and the mask for non-touching entries.
-// h is the spring elongation, read and written by the Spring law only.
-template <NormalLaw NL, TangentialLaw TL, class T>
+// h is the spring elongation, read and written only by a law with history.
+template <class CL, class T>
 inline auto evaluate(const ContactParams& p, double mu, double dt, const PairLanes<T>& L, T& h) {
   const T dx = L.dx, dy = L.dy, sum = L.ai + L.aj;
   const T r2 = dx * dx + dy * dy;
@@ -129,24 +129,24 @@ inline auto evaluate(const ContactParams& p, double mu, double dt, const PairLan
   const T ux = -L.dux, uy = -L.duy;
   const T vn = (ux * dx + uy * dy) * inv, vt = (-ux * dy + uy * dx) * inv + L.wsum;
   // Masking f_n before the tangential law makes its cap mu f_n zero, so f_t is zero too.
-  const T fn = masked(touch, normal_force<NL>(p, delta, vn));
-  const T ft = tangential_force<TL>(p, mu, fn, vt, h, dt);
-  if constexpr (TL == TangentialLaw::Spring) h = masked(touch, h);
+  const T fn = masked(touch, normal_force<CL>(p, delta, vn));
+  const T ft = tangential_force<CL>(p, mu, fn, vt, h, dt);
+  if constexpr (CL::has_history) h = masked(touch, h);
   const T Fx = -fn * nx - ft * ny, Fy = -fn * ny + ft * nx;
   return Evaluated<T, decltype(touch)>{touch, nx, ny, delta, fn, ft, Fx, Fy};
 }
 
-// One entry, scalar. hist is the entry's spring elongation (Spring law only).
-template <NormalLaw NL, TangentialLaw TL, class Rec>
+// One entry, scalar. hist is the entry's spring elongation (laws with history only).
+template <class CL, class Rec>
 inline double one_pair(const ContactParams& p, double mu, double dt, const PackedDisk* P, PackedForce* F,
                        std::int32_t i, std::int32_t j, double* hist, Rec&& rec) {
-  constexpr bool kHist = TL == TangentialLaw::Spring;
+  constexpr bool kHist = CL::has_history;
   const PackedDisk& a = P[i];
   const PackedDisk& b = P[j];
   PackedForce& fi = F[i];
   PackedForce& fj = F[j];
   double h = kHist ? *hist : 0.0;
-  const auto e = evaluate<NL, TL>(
+  const auto e = evaluate<CL>(
       p, mu, dt, PairLanes<double>{b.x - a.x, b.y - a.y, b.ux - a.ux, b.uy - a.uy, a.a, b.a, a.wa + b.wa}, h);
   if constexpr (kHist) *hist = h;
   fi.fx = fi.fx + e.Fx;
@@ -230,10 +230,10 @@ inline void scatter4(PackedForce* F, const std::int32_t* ri, const std::int32_t*
 // Adds the disk-disk forces of the entries (row[k], nbr[k]) to F and returns the largest
 // overlap (negative if nothing touches). rec(PairRecord) is called for every touching
 // contact, in entry order; NoRecord for steps that record nothing.
-template <NormalLaw NL, TangentialLaw TL, class Rec>
+template <class CL, class Rec>
 double pair_pass(const ContactParams& p, double mu, double dt, const PackedDisk* P, PackedForce* F,
                  const std::int32_t* row, const std::int32_t* nbr, double* hist, std::size_t ne, Rec&& rec) {
-  constexpr bool kHist = TL == TangentialLaw::Spring;
+  constexpr bool kHist = CL::has_history;
   double maxd = -1e300;
   std::size_t k = 0;
 #if defined(SHEARCELL_SIMD4)
@@ -243,7 +243,7 @@ double pair_pass(const ContactParams& p, double mu, double dt, const PackedDisk*
   for (; k + 4 <= ne; k += 4) {
     const PairLanes<V4> L = load4(P, row + k, nbr + k);
     V4 h = kHist ? V4(_mm256_loadu_pd(hist + k)) : V4(0.0);
-    const auto e = evaluate<NL, TL>(p, mu, dt, L, h);
+    const auto e = evaluate<CL>(p, mu, dt, L, h);
     if constexpr (kHist) _mm256_storeu_pd(hist + k, h.v);
     vmaxd = vmax(vmaxd, e.delta);
     scatter4(F, row + k, nbr + k, e.Fx, e.Fy, L.ai * e.ft, L.aj * e.ft);
@@ -261,7 +261,7 @@ double pair_pass(const ContactParams& p, double mu, double dt, const PackedDisk*
   maxd = hmax(vmaxd);
 #endif
   for (; k < ne; ++k) {
-    const double d = pair_detail::one_pair<NL, TL>(p, mu, dt, P, F, row[k], nbr[k], kHist ? hist + k : nullptr, rec);
+    const double d = pair_detail::one_pair<CL>(p, mu, dt, P, F, row[k], nbr[k], kHist ? hist + k : nullptr, rec);
     maxd = vmax(maxd, d);
   }
   return maxd;

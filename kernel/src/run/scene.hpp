@@ -1,7 +1,13 @@
-// Scenes: the paper's Couette cell (triangular-lattice fill of an enlarged annulus,
-// species in random order, random velocities) and explicit particle lists for
-// verification runs.
+// What is simulated: a scene builds the disks and rings, moves the rings, says how large the
+// region is, and supplies the derived values the config needs (disk counts, the contact
+// pairs it can form, the largest impact speed). One class per scene, each in its own file,
+// listed in run/scenes.hpp; the `scene` key picks one.
+//
+// Adding a scene: a class deriving from Scene (its own .hpp/.cpp), an entry in run/scenes.hpp,
+// a test; keys only it reads go into the key table with .scene("name").
 #pragma once
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "run/world.hpp"
@@ -12,13 +18,63 @@ struct Schedule {
   double compression_end = 0;  // simulated time when the outer ring reaches its radius
   double shear_start = 0;      // = end of relaxation
   double end = 0;
-  double fill_radius = 0;      // outer radius of the enlarged fill annulus
+  double fill_radius = 0;      // the outer ring's radius at t = 0
 };
 
-// Fills w.d, w.inner, w.outer, w.b from w.cfg and returns the phase schedule.
-Schedule build_scene(World& w);
+// A kind of contact the scene can form, for the checks of every pair (t_c/dt, damping).
+struct ContactPair {
+  std::string name;  // "small-large", "small-wall", "particles[3]-wall"
+  double m_eff;      // reduced mass (a ring or bump counts as infinitely heavy)
+  std::string key;   // the key that sets the lighter partner's mass, named when the pair is refused
+  bool report;       // listed in derived.pairs
+  bool sets_dt;      // the contact can occur (its partners are present): dt resolves it
+};
 
-// Ring kinematics at time t of the schedule (compression, relaxation, shear).
+class Scene {
+ public:
+  virtual ~Scene() = default;
+  // Config-level, called while parsing (io/config.cpp):
+  virtual bool walls_by_default() const = 0;
+  virtual double snapshot_start_default() const = 0;  // s after the start of shear
+  // Checks of keys the scene relies on (throws ConfigError naming the key).
+  virtual void check(const Config& c) const = 0;
+  // Derived values: disk counts, c.derived entries (n_disks, ...).
+  virtual void derive(Config& c) const = 0;
+  // Every kind of contact the scene can form, and the largest approach speed at the start.
+  virtual std::vector<ContactPair> pairs(const Config& c) const = 0;
+  virtual double impact_speed(const Config& c) const = 0;
+  // Run-level:
+  // Fills w.d, w.inner, w.outer, w.b from w.cfg and returns the phase schedule.
+  virtual Schedule build(World& w) const = 0;
+  // The rings' motion at time t of the schedule.
+  virtual void set_boundaries(World& w, const Schedule& s, double t) const = 0;
+  // Half side of a square centred on the axis that holds every particle for the whole run.
+  virtual double extent(const World& w, const Schedule& s) const = 0;
+};
+
+const Scene& scene_of(const Config& c);
+
+// Shared by the scenes.
+namespace scene_detail {
+// Portable uniform in [0, 1): std::uniform_real_distribution is not specified bit for bit.
+double uniform(std::uint64_t bits);
+void set_mass(World& w, std::size_t i, double mass);
+// The rings at time t: the outer ring moves in at compression_rate until compression_end
+// (when that is > 0), both rotate at their omega from shear_start on.
+void move_rings(World& w, const Schedule& s, double t);
+// Rings, bumps and the per-disk constants every scene needs once the disks exist.
+void finish_world(World& w, const Schedule& s);
+// Every species pair and species-wall (reported in derived.pairs), and species-bump when
+// `bumps` (the wall's reduced mass; checked, not reported). With `present`, a pair sets dt
+// when its species have the disks for it (count > 0; two of them for a pair of one species).
+std::vector<ContactPair> species_pairs(const Config& c, bool bumps, bool present);
+// Reduced mass of a and b (b = 0: infinitely heavy).
+inline double reduced(double a, double b) { return b == 0 ? a : a * b / (a + b); }
+}  // namespace scene_detail
+
+// Ring kinematics at time t (the scene's set_boundaries).
 void set_rings(World& w, const Schedule& s, double t);
+// Builds the scene of w.cfg.
+Schedule build_scene(World& w);
 
 }  // namespace shearcell

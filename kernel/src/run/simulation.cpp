@@ -10,6 +10,9 @@
 
 #include "io/os_file.hpp"
 
+#include "model/derived.hpp"
+#include "numerics/integrators.hpp"
+#include "run/scene.hpp"
 
 namespace shearcell {
 
@@ -57,16 +60,12 @@ std::string hms(double s) {
 Simulation::Simulation(Config c) {
   w_.cfg = std::move(c);
   s_ = build_scene(w_);
-  double extent = s_.fill_radius + 4 * w_.cfg.lattice_spacing;
   double rmax = 0;
   for (double r : w_.d.radius) rmax = std::max(rmax, r);
   for (double r : w_.b.radius) rmax = std::max(rmax, r);
-  if (w_.cfg.scene == Scene::Particles && !w_.cfg.walls_enabled) {
-    for (std::size_t i = 0; i < w_.d.n; ++i)
-      extent = std::max(extent, std::max(std::abs(w_.d.x[i]), std::abs(w_.d.y[i])) + 1.0);
-  }
+  const double extent = w_.scene->extent(w_, s_);
   w_.search.setup(w_.d.n, w_.b.n, extent, rmax, w_.cfg.skin, w_.cfg.near_skin,
-                  w_.cfg.tangential_law == TangentialLaw::Spring, w_.cfg.walls_enabled);
+                  has_history(w_.cfg.laws), w_.cfg.walls_enabled);
   w_.search.reserve(w_.table);
   stepper_ = make_stepper(w_.cfg);
   out_.n = w_.d.n;
@@ -145,7 +144,7 @@ int Simulation::run(const RunOptions& o) {
   bool resumed = false;
   if (o.resume) {
     // The integrator state a checkpoint must hold: what init() would make (Gear: 9 per disk).
-    const std::size_t integ = c.integrator == Integrator::Gear ? 9 * w_.d.n : 0;
+    const std::size_t integ = integrator_state_per_disk(c.integrator) * w_.d.n;
     const CheckpointShape shape =
         checkpoint_shape(w_, integ, n_end, snaps.size(), static_cast<std::size_t>(n_end / obs_every + 1), git_revision());
     std::string why;

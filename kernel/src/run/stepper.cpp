@@ -3,9 +3,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "model/forces.hpp"
+#include "model/derived.hpp"
 #include "numerics/flush_subnormals.hpp"
 #include "numerics/integrators.hpp"
+#include "run/forces.hpp"
 
 namespace shearcell {
 
@@ -66,23 +67,25 @@ double max_step_motion(const World& w) { return 0.5 * w.cfg.max_overlap_fraction
 
 // Every entry point that advances the state runs with flush-to-zero and
 // denormals-are-zero (numerics/flush_subnormals.hpp: a packing at rest).
-template <class Integ, NormalLaw NL, TangentialLaw TL, bool BF>
+template <class L>
 class StepperImpl final : public Stepper {
  public:
+  explicit StepperImpl(std::unique_ptr<Integrator> integ) : integ_(std::move(integ)) {}
+
   void init(World& w, const Schedule& s) override {
     const FlushSubnormals ftz;
     set_rings(w, s, w.t);
     w.search.build(w.d, w.b, w.inner, w.outer, w.table);
     copy_velocities(w.d);
-    compute_forces<NL, TL, BF, false>(w, nullptr);
-    integ_.init(w);
+    compute_forces<L, false>(w, nullptr);
+    integ_->init(motion(w));
   }
 
   void steps(World& w, const Schedule& s, long n) override {
     const FlushSubnormals ftz;
     for (long k = 0; k < n; ++k) {
       advance_forces<false>(w, s, nullptr);
-      integ_.advance(w);
+      integ_->advance(motion(w));
       tick(w);
     }
     check_finite(w);
@@ -94,26 +97,27 @@ class StepperImpl final : public Stepper {
   }
   void finish_recorded(World& w) override {
     const FlushSubnormals ftz;
-    integ_.advance(w);
+    integ_->advance(motion(w));
     tick(w);
   }
 
-  double out_vx(const World& w, std::size_t i) const override { return integ_.out_v(w, i, 0); }
-  double out_vy(const World& w, std::size_t i) const override { return integ_.out_v(w, i, 1); }
-  double out_w(const World& w, std::size_t i) const override { return integ_.out_w(w, i); }
-  std::vector<double> integrator_state() const override { return integ_.state(); }
-  void restore_integrator(const std::vector<double>& s) override { integ_.restore(s); }
+  double out_vx(const World& w, std::size_t i) const override { return integ_->out_v({w.d, w.dt}, i, 0); }
+  double out_vy(const World& w, std::size_t i) const override { return integ_->out_v({w.d, w.dt}, i, 1); }
+  double out_w(const World& w, std::size_t i) const override { return integ_->out_w({w.d, w.dt}, i); }
+  std::vector<double> integrator_state() const override { return integ_->state(); }
+  void restore_integrator(const std::vector<double>& s) override { integ_->restore(s); }
 
  private:
+  static Motion motion(World& w) { return {w.d, w.pairs, w.search, w.dt}; }
   template <bool REC>
   void advance_forces(World& w, const Schedule& s, Recorder* rec) {
     set_rings(w, s, w.t);
-    integ_.pre(w);
+    integ_->pre(motion(w));
     if (w.search.needs_rebuild(w.inner, w.outer)) w.search.build(w.d, w.b, w.inner, w.outer, w.table);
     else if (w.search.needs_compaction()) w.search.compact(w.d, w.table);
-    compute_forces<NL, TL, BF, REC>(w, rec);
+    compute_forces<L, REC>(w, rec);
     if (w.max_delta > w.cfg.max_overlap_fraction * w.min_radius) unstable(w);
-    integ_.post(w);
+    integ_->post(motion(w));
   }
   static void tick(World& w) {
     ++w.step;
@@ -128,41 +132,22 @@ class StepperImpl final : public Stepper {
     for (std::size_t i = 0; i < d.n; ++i) s += (d.x[i] + d.y[i]) + (d.vx[i] + d.vy[i]) + d.w[i];
     if (!std::isfinite(s) || w.search.max_step_motion() > max_step_motion(w)) unstable(w);
   }
-  Integ integ_;
+  std::unique_ptr<Integrator> integ_;
 };
-
-template <class Integ, NormalLaw NL, TangentialLaw TL>
-std::unique_ptr<Stepper> with_friction(const Config& c) {
-  if (c.mu_bottom > 0) return std::make_unique<StepperImpl<Integ, NL, TL, true>>();
-  return std::make_unique<StepperImpl<Integ, NL, TL, false>>();
-}
-
-template <class Integ, NormalLaw NL>
-std::unique_ptr<Stepper> with_tangential(const Config& c) {
-  switch (c.tangential_law) {
-    case TangentialLaw::None: return with_friction<Integ, NL, TangentialLaw::None>(c);
-    case TangentialLaw::Regularized: return with_friction<Integ, NL, TangentialLaw::Regularized>(c);
-    case TangentialLaw::Coulomb: return with_friction<Integ, NL, TangentialLaw::Coulomb>(c);
-    case TangentialLaw::Spring: return with_friction<Integ, NL, TangentialLaw::Spring>(c);
-  }
-  return nullptr;
-}
-
-template <class Integ>
-std::unique_ptr<Stepper> with_normal(const Config& c) {
-  if (c.normal_law == NormalLaw::Paper) return with_tangential<Integ, NormalLaw::Paper>(c);
-  return with_tangential<Integ, NormalLaw::Clamp>(c);
-}
 
 }  // namespace
 
+// One force pass per law of the three lists (model/laws/laws.hpp), chosen here once.
 std::unique_ptr<Stepper> make_stepper(const Config& c) {
-  switch (c.integrator) {
-    case Integrator::Verlet: return with_normal<VerletIntegrator>(c);
-    case Integrator::Euler: return with_normal<EulerIntegrator>(c);
-    case Integrator::Gear: return with_normal<GearIntegrator>(c);
-  }
-  return nullptr;
+  const LawChoice& l = c.laws;
+  return visit_type(ElasticLaws{}, l.elastic, [&](auto e) {
+    return visit_type(DampingLaws{}, l.damping, [&](auto d) {
+      return visit_type(TangentialLaws{}, l.tangential, [&](auto t) -> std::unique_ptr<Stepper> {
+        using L = Law<typename decltype(e)::type, typename decltype(d)::type, typename decltype(t)::type>;
+        return std::make_unique<StepperImpl<L>>(make_integrator(c.integrator));
+      });
+    });
+  });
 }
 
 }  // namespace shearcell

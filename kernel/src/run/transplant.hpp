@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "numerics/integrators.hpp"
 #include "run/simulation.hpp"
 
 namespace shearcell {
@@ -21,7 +22,7 @@ inline DiskState capture(Simulation& sim) {
   const World& W = sim.world();
   const Disks& d = W.d;
   DiskState s{d.x, d.y, d.vx, d.vy, d.w, W.step};
-  if (W.cfg.integrator == Integrator::Verlet) {  // half-step velocities -> full step
+  if (W.cfg.integrator == index_of<VerletIntegrator>(Integrators{})) {  // half-step velocities -> full step
     for (std::size_t i = 0; i < d.n; ++i) {
       s.vx[i] = d.vx[i] + 0.5 * W.dt * d.fx[i] * d.inv_mass[i];
       s.vy[i] = d.vy[i] + 0.5 * W.dt * d.fy[i] * d.inv_mass[i];

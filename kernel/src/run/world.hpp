@@ -34,19 +34,22 @@ struct Recorder {
     torque_inner = torque_outer = elastic_energy = max_overlap = 0;
     n_contacts = 0;
   }
-  // One touching contact: its elastic energy (k_n delta^2 / 2), the overlap, the count,
-  // and its row when contacts are written.
+  // One touching contact: its elastic energy (the law's, at overlap delta), the overlap,
+  // the count, and its row when contacts are written.
   void add(std::int32_t i, std::int32_t j, PartnerKind kind, double nx, double ny, double fn, double ft,
-           double delta, double k_n) {
-    elastic_energy += 0.5 * k_n * delta * delta;
+           double delta, double energy) {
+    elastic_energy += energy;
     max_overlap = std::max(max_overlap, delta);
     ++n_contacts;
     if (want_contacts) rows.push_back({i, j, kind, float(nx), float(ny), float(fn), float(ft)});
   }
 };
 
+class Scene;
+
 struct World {
   Config cfg;
+  const Scene* scene = nullptr;  // what builds the disks and moves the rings (run/scene.hpp)
   Disks d;
   Bumps b;
   Ring inner, outer;

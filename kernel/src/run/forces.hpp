@@ -1,7 +1,8 @@
 // The force pass of one step: disk-disk pairs from the half table (pair_pass.hpp), disk-bump
 // pairs, disks on the smooth rings, and the bottom friction of Eq. 7. One instantiation per
-// combination of laws, picked once before the time loop (stepper.cpp), so the inner loops
-// carry no per-contact dispatch; REC adds the bookkeeping of recording steps.
+// contact law L (model/laws/laws.hpp), picked once before the time loop (stepper.cpp), so
+// the inner loops carry no per-contact dispatch; REC adds the bookkeeping of recording
+// steps. The bottom friction is a branch per pass, outside the loops.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,7 @@ namespace shearcell {
 // A contact of disk i with a partner of prescribed motion (a ring's cylinder or one of its
 // bumps, id j of kind `kind`): the force goes to the disk alone; on recording steps its
 // moment about the axis goes to that ring's torque.
-template <bool REC>
+template <class L, bool REC>
 inline void ring_contact(PackedForce& f, Recorder* rec, const ContactParams& p, bool inner, std::int32_t i,
                          std::int32_t j, PartnerKind kind, double xi, double yi, double ai, double nx, double ny,
                          double delta, const ContactForce& cf) {
@@ -26,16 +27,16 @@ inline void ring_contact(PackedForce& f, Recorder* rec, const ContactParams& p, 
   if constexpr (REC) {
     const double cx = xi + ai * nx, cy = yi + ai * ny;
     (inner ? rec->torque_inner : rec->torque_outer) += -(cx * Fy - cy * Fx);
-    rec->add(i, j, kind, nx, ny, cf.fn, cf.ft, delta, p.k_n);
+    rec->add(i, j, kind, nx, ny, cf.fn, cf.ft, delta, L::Elastic::energy(p, delta));
   } else {
     (void)rec, (void)p, (void)inner, (void)i, (void)j, (void)kind, (void)xi, (void)yi, (void)delta;
   }
 }
 
-template <NormalLaw NL, TangentialLaw TL, bool REC>
+template <class L, bool REC>
 inline void wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& ring,
                           const std::vector<std::int32_t>& list, std::vector<double>& hist, PartnerKind kind) {
-  constexpr bool kHist = TL == TangentialLaw::Spring;
+  constexpr bool kHist = L::has_history;
   Disks& d = w.d;
   const ContactParams& p = w.cfg.law;
   const double mu = w.cfg.mu_wall, dt = w.dt, R = ring.radius, om = ring.omega, vr = ring.radial_speed;
@@ -54,9 +55,9 @@ inline void wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& r
     }
     const double ux = x / r, uy = y / r, nx = side * ux, ny = side * uy;
     const double wx = -om * R * uy + vr * ux, wy = om * R * ux + vr * uy;  // wall surface velocity
-    const ContactForce cf = contact_force<NL, TL>(p, mu, nx, ny, delta, d.ux[i] - wx, d.uy[i] - wy,
+    const ContactForce cf = contact_force<L>(p, mu, nx, ny, delta, d.ux[i] - wx, d.uy[i] - wy,
                                                   d.uw[i] * ai, xi, dt);
-    ring_contact<REC>(F[i], rec, p, ring.inner, i, 0, kind, x, y, ai, nx, ny, delta, cf);
+    ring_contact<L, REC>(F[i], rec, p, ring.inner, i, 0, kind, x, y, ai, nx, ny, delta, cf);
     maxd = std::max(maxd, delta);
   }
   w.max_delta = maxd;
@@ -81,67 +82,16 @@ inline V4 bottom_friction(V4 vx, V4 vy, const float* mug, const float* m_over_dt
 }
 #endif
 
-template <NormalLaw NL, TangentialLaw TL, bool BF, bool REC>
-void compute_forces(World& w, Recorder* rec) {
-  constexpr bool kHist = TL == TangentialLaw::Spring;
+// Sums F into the arrays the integrators read (zeroing F), adding the bottom friction if BF.
+template <bool BF>
+inline void unpack_forces(World& w, PackedForce* __restrict F) {
   Disks& d = w.d;
-  const Bumps& b = w.b;
-  NeighborTable& t = w.table;
-  const ContactParams p = w.cfg.law;  // by value: the force stores cannot alias it
-  const double mu = w.cfg.mu_disk, mub = w.cfg.mu_bump, dt = w.dt;
   const std::size_t n = d.n;
   double* __restrict fx = d.fx.data();
   double* __restrict fy = d.fy.data();
   double* __restrict tq = d.tq.data();
-  const double* __restrict x = d.x.data();
-  const double* __restrict y = d.y.data();
   const double* __restrict vx = d.ux.data();
   const double* __restrict vy = d.uy.data();
-  const double* __restrict om = d.uw.data();
-  const double* __restrict rad = d.radius.data();
-  if (!w.pairs.disk_valid) w.pairs.pack(d);
-  w.pairs.disk_valid = false;  // the disks move before the next pass
-  const PackedDisk* __restrict P = w.pairs.disk.data();
-  PackedForce* __restrict F = w.pairs.force.data();
-  const std::int32_t* row = t.pass_i.data();
-  const std::int32_t* nbr = t.pass_j.data();
-  const std::size_t ne = t.pass_j.size();
-  double maxd;
-  if constexpr (REC) {
-    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, [&](const PairRecord& c) {
-      rec->add(c.i, c.j, kDisk, c.nx, c.ny, c.fn, c.ft, c.delta, p.k_n);
-    });
-  } else {
-    maxd = pair_pass<NL, TL>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, NoRecord{});
-  }
-  maxd = std::max(maxd, 0.0);
-  // Disk-bump entries are few (~0.1 per disk) and mostly touching: a plain branchy loop.
-  double dummy = 0;
-  for (std::size_t k = 0; k < t.bnbr.size(); ++k) {
-    const std::int32_t i = t.brow[k], j = t.bnbr[k];
-    const double xi = x[i], yi = y[i], ai = rad[i];
-    const double dx = b.x[j] - xi, dy = b.y[j] - yi, aj = b.radius[j], sum = ai + aj;
-    const double r2 = dx * dx + dy * dy;
-    double& h = kHist ? t.bhist[k] : dummy;
-    if (r2 >= sum * sum) {
-      if constexpr (kHist) h = 0;
-      continue;
-    }
-    const double dist = std::sqrt(r2), inv = 1.0 / dist;
-    const double nx = dx * inv, ny = dy * inv, delta = sum - dist;
-    const ContactForce cf = contact_force<NL, TL>(p, mub, nx, ny, delta, vx[i] - b.vx[j], vy[i] - b.vy[j],
-                                                  om[i] * ai + b.w[j] * aj, h, dt);
-    const bool inner = static_cast<std::size_t>(j) < b.n_inner;
-    const std::int32_t id = inner ? j : j - static_cast<std::int32_t>(b.n_inner);  // per-ring bump id
-    ring_contact<REC>(F[i], rec, p, inner, i, id, inner ? kInnerBump : kOuterBump, xi, yi, ai, nx, ny, delta, cf);
-    maxd = std::max(maxd, delta);
-  }
-  w.max_delta = maxd;
-  if (w.cfg.walls_enabled) {
-    wall_contacts<NL, TL, REC>(w, rec, F, w.inner, t.win, t.win_hist, kInnerWall);
-    wall_contacts<NL, TL, REC>(w, rec, F, w.outer, t.wout, t.wout_hist, kOuterWall);
-  }
-  // Back to the arrays the integrators read, adding the bottom friction on the way.
   const float vreg = static_cast<float>(w.cfg.v_reg);
   const float* __restrict mug = w.mu_g.data();
   const float* __restrict mdt = w.m_over_dt.data();
@@ -177,6 +127,67 @@ void compute_forces(World& w, Recorder* rec) {
     tq[i] = F[i].tq;
     F[i] = {0.0, 0.0, 0.0, 0.0};
   }
+}
+
+template <class L, bool REC>
+void compute_forces(World& w, Recorder* rec) {
+  constexpr bool kHist = L::has_history;
+  Disks& d = w.d;
+  const Bumps& b = w.b;
+  NeighborTable& t = w.table;
+  const ContactParams p = w.cfg.law;  // by value: the force stores cannot alias it
+  const double mu = w.cfg.mu_disk, mub = w.cfg.mu_bump, dt = w.dt;
+  const double* __restrict x = d.x.data();
+  const double* __restrict y = d.y.data();
+  const double* __restrict vx = d.ux.data();
+  const double* __restrict vy = d.uy.data();
+  const double* __restrict om = d.uw.data();
+  const double* __restrict rad = d.radius.data();
+  if (!w.pairs.disk_valid) w.pairs.pack(d);
+  w.pairs.disk_valid = false;  // the disks move before the next pass
+  const PackedDisk* __restrict P = w.pairs.disk.data();
+  PackedForce* __restrict F = w.pairs.force.data();
+  const std::int32_t* row = t.pass_i.data();
+  const std::int32_t* nbr = t.pass_j.data();
+  const std::size_t ne = t.pass_j.size();
+  double maxd;
+  if constexpr (REC) {
+    maxd = pair_pass<L>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, [&](const PairRecord& c) {
+      rec->add(c.i, c.j, kDisk, c.nx, c.ny, c.fn, c.ft, c.delta, L::Elastic::energy(p, c.delta));
+    });
+  } else {
+    maxd = pair_pass<L>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, NoRecord{});
+  }
+  maxd = std::max(maxd, 0.0);
+  // Disk-bump entries are few (~0.1 per disk) and mostly touching: a plain branchy loop.
+  double dummy = 0;
+  for (std::size_t k = 0; k < t.bnbr.size(); ++k) {
+    const std::int32_t i = t.brow[k], j = t.bnbr[k];
+    const double xi = x[i], yi = y[i], ai = rad[i];
+    const double dx = b.x[j] - xi, dy = b.y[j] - yi, aj = b.radius[j], sum = ai + aj;
+    const double r2 = dx * dx + dy * dy;
+    double& h = kHist ? t.bhist[k] : dummy;
+    if (r2 >= sum * sum) {
+      if constexpr (kHist) h = 0;
+      continue;
+    }
+    const double dist = std::sqrt(r2), inv = 1.0 / dist;
+    const double nx = dx * inv, ny = dy * inv, delta = sum - dist;
+    const ContactForce cf = contact_force<L>(p, mub, nx, ny, delta, vx[i] - b.vx[j], vy[i] - b.vy[j],
+                                                  om[i] * ai + b.w[j] * aj, h, dt);
+    const bool inner = static_cast<std::size_t>(j) < b.n_inner;
+    const std::int32_t id = inner ? j : j - static_cast<std::int32_t>(b.n_inner);  // per-ring bump id
+    ring_contact<L, REC>(F[i], rec, p, inner, i, id, inner ? kInnerBump : kOuterBump, xi, yi, ai, nx, ny, delta, cf);
+    maxd = std::max(maxd, delta);
+  }
+  w.max_delta = maxd;
+  if (w.cfg.walls_enabled) {
+    wall_contacts<L, REC>(w, rec, F, w.inner, t.win, t.win_hist, kInnerWall);
+    wall_contacts<L, REC>(w, rec, F, w.outer, t.wout, t.wout_hist, kOuterWall);
+  }
+  // Back to the arrays the integrators read, adding the bottom friction on the way.
+  if (w.cfg.mu_bottom > 0) unpack_forces<true>(w, F);
+  else unpack_forces<false>(w, F);
 }
 
 }  // namespace shearcell

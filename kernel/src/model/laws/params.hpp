@@ -1,0 +1,31 @@
+// What every contact law reads, and what a head-on collision under it gives.
+#pragma once
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace shearcell {
+
+// The parameters of the contact laws (keys contact.*); each law reads the ones it needs.
+struct ContactParams {
+  double k_n = 352.1;     // elastic stiffness (unit set by the elastic law)
+  double gamma_n = 0.19;  // normal dashpot, kg s-1
+  double gamma_t = 0.15;  // regularized tangential damping, kg s-1
+  double k_t = 0.0;       // tangential spring, N m-1
+};
+
+// Contact time and restitution of a head-on collision (NaN: not defined).
+struct Collision {
+  double t_c;
+  double e_n;
+};
+
+// A number for a message, six significant digits.
+inline std::string law_fmt(double x) {
+  std::ostringstream o;
+  o.precision(6);
+  o << x;
+  return o.str();
+}
+
+}  // namespace shearcell

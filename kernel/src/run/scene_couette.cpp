@@ -1,0 +1,155 @@
+#include "run/scene_couette.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <sstream>
+
+namespace shearcell {
+
+namespace {
+
+using namespace scene_detail;
+
+constexpr double kPaperPhi = 0.811;  // the paper's phi for Table II's 2511 + 400 disks
+// Table II's disk area over its annulus: the geometric phi the paper calls 0.811.
+const double kTableIIPhi = (2511 * M_PI * 7.42e-3 * 7.42e-3 / 4 + 400 * M_PI * 8.99e-3 * 8.99e-3 / 4) /
+                           (M_PI * (0.2524 * 0.2524 - 0.1032 * 0.1032));
+
+std::string fmt(double x) {
+  std::ostringstream o;
+  o.precision(6);
+  o << x;
+  return o.str();
+}
+
+std::vector<std::pair<double, double>> lattice_in_annulus(double a, double rmin, double rmax) {
+  std::vector<std::pair<double, double>> pts;
+  const double h = a * std::sqrt(3.0) / 2;
+  const int rows = static_cast<int>(std::ceil(rmax / h)) + 1;
+  for (int row = -rows; row <= rows; ++row) {
+    const double y = row * h, shift = (row & 1) ? a / 2 : 0.0;
+    const int cols = static_cast<int>(std::ceil(rmax / a)) + 1;
+    for (int col = -cols; col <= cols; ++col) {
+      const double x = col * a + shift, r = std::hypot(x, y);
+      if (r >= rmin && r <= rmax) pts.emplace_back(x, y);
+    }
+  }
+  // Innermost first, so the N disks fill the annulus from the inner ring outward.
+  std::stable_sort(pts.begin(), pts.end(), [](const auto& p, const auto& q) {
+    return p.first * p.first + p.second * p.second < q.first * q.first + q.second * q.second;
+  });
+  return pts;
+}
+
+}  // namespace
+
+void CouetteScene::check(const Config& c) const {
+  if (!c.walls_enabled) throw ConfigError("walls.enabled: the couette scene needs its rings");
+}
+
+void CouetteScene::derive(Config& c) const {
+  const double annulus = M_PI * (c.outer.radius * c.outer.radius - c.inner.radius * c.inner.radius);
+  double area = 0;
+  std::int64_t count = 0;
+  for (const auto& s : c.species) {
+    area += s.count * M_PI * s.diameter * s.diameter / 4;
+    count += s.count;
+  }
+  if (c.phi > 0) {
+    if (count == 0) throw ConfigError("species: counts are all 0, so phi has no species ratio");
+    // The paper's phi is proportional to the count: 2911 disks of Table II <-> 0.811.
+    const double target = c.phi_definition == "paper" ? c.phi * kTableIIPhi / kPaperPhi : c.phi;
+    const double scale = target * annulus / area;
+    for (auto& s : c.species) s.count = static_cast<int>(std::lround(s.count * scale));
+    area = 0;
+    count = 0;
+    for (const auto& s : c.species) {
+      area += s.count * M_PI * s.diameter * s.diameter / 4;
+      count += s.count;
+    }
+    if (count == 0)
+      throw ConfigError("fill.phi: " + fmt(c.phi) + " leaves no disks (every species count rounds to 0)");
+    c.derived["phi_requested"] = c.phi;
+  }
+  const double phi_geom = area / annulus;
+  if (phi_geom > 0.9)
+    throw ConfigError("species: the disks would cover " + fmt(phi_geom) +
+                      " of the annulus (> 0.9): more disks than fit between the rings");
+  if (count == 0) throw ConfigError("species: no disks (every count is 0)");
+  c.derived["phi_geometric"] = phi_geom;
+  c.derived["phi_paper"] = phi_geom * kPaperPhi / kTableIIPhi;
+  c.derived["n_disks"] = count;
+}
+
+std::vector<ContactPair> CouetteScene::pairs(const Config& c) const {
+  return species_pairs(c, c.inner.bump_radius > 0 || c.outer.bump_radius > 0, true);
+}
+
+// Two disks at the initial speed head-on, or one against the outer ring moving in or a
+// turning ring's surface.
+double CouetteScene::impact_speed(const Config& c) const {
+  const double wall = std::max({c.compression_rate, std::abs(c.inner.omega) * c.inner.radius,
+                                std::abs(c.outer.omega) * c.outer.radius});
+  return std::max(2 * c.initial_speed, c.initial_speed + wall);
+}
+
+Schedule CouetteScene::build(World& w) const {
+  const Config& c = w.cfg;
+  Schedule s;
+  std::mt19937_64 rng(c.seed);
+  std::vector<int> labels;
+  for (std::size_t k = 0; k < c.species.size(); ++k) labels.insert(labels.end(), c.species[k].count, static_cast<int>(k));
+  for (std::size_t i = labels.size(); i > 1; --i) {  // Fisher-Yates with the portable uniform
+    const auto j = static_cast<std::size_t>(uniform(rng()) * static_cast<double>(i));
+    std::swap(labels[i - 1], labels[std::min(j, i - 1)]);
+  }
+  const double a = c.lattice_spacing;
+  const double rmin = c.inner.radius + c.inner.bump_offset + c.inner.bump_radius + a / 2;
+  // Enlarge the annulus until every disk has a lattice site clear of the outer bumps.
+  const double outer_margin = -c.outer.bump_offset + c.outer.bump_radius + a / 2;
+  double rfill = c.outer.radius;
+  std::vector<std::pair<double, double>> pts;
+  for (;;) {
+    pts = lattice_in_annulus(a, rmin, rfill - outer_margin);
+    if (pts.size() >= labels.size()) break;
+    rfill += a / 4;
+  }
+  pts.resize(labels.size());
+  // Number the disks along a Morton curve: neighbours in space get nearby indices, so the
+  // force loop finds a disk's partners in cache (radius order made that 2x slower).
+  auto morton = [&](const std::pair<double, double>& p) {
+    const auto cx = static_cast<std::uint32_t>((p.first + rfill) / a), cy = static_cast<std::uint32_t>((p.second + rfill) / a);
+    std::uint64_t key = 0;
+    for (int b = 0; b < 16; ++b) key |= ((std::uint64_t(cx) >> b & 1) << (2 * b)) | ((std::uint64_t(cy) >> b & 1) << (2 * b + 1));
+    return key;
+  };
+  std::stable_sort(pts.begin(), pts.end(), [&](const auto& p, const auto& q) { return morton(p) < morton(q); });
+  w.d.resize(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const int sp = labels[i];
+    w.d.x[i] = pts[i].first;
+    w.d.y[i] = pts[i].second;
+    const double ang = 2 * M_PI * uniform(rng());
+    w.d.vx[i] = c.initial_speed * std::cos(ang);
+    w.d.vy[i] = c.initial_speed * std::sin(ang);
+    w.d.radius[i] = c.species[sp].diameter / 2;
+    w.d.species[i] = sp;
+    set_mass(w, i, mass_of(c, sp, w.d.radius[i]));
+  }
+  s.fill_radius = rfill;
+  s.compression_end = (rfill - c.outer.radius) / c.compression_rate;
+  s.shear_start = s.compression_end + c.relax_time;
+  s.end = s.shear_start + c.shear_time;
+  finish_world(w, s);
+  return s;
+}
+
+void CouetteScene::set_boundaries(World& w, const Schedule& s, double t) const { move_rings(w, s, t); }
+
+double CouetteScene::extent(const World& w, const Schedule& s) const {
+  return s.fill_radius + 4 * w.cfg.lattice_spacing;
+}
+
+}  // namespace shearcell

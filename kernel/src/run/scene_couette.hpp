@@ -1,0 +1,24 @@
+// The paper's Couette cell: species in random order on a triangular lattice in an annulus
+// enlarged until every disk has a site, random velocities, then the outer ring moves in at
+// protocol.compression_rate, the rings rest for protocol.relax_time, and shear.
+#pragma once
+#include "run/scene.hpp"
+
+namespace shearcell {
+
+class CouetteScene final : public Scene {
+ public:
+  static constexpr const char* name = "couette";
+  static constexpr const char* doc = "the paper's Couette cell: lattice fill, compression, shear";
+  bool walls_by_default() const override { return true; }
+  double snapshot_start_default() const override { return 62.8; }  // after one revolution
+  void check(const Config& c) const override;
+  void derive(Config& c) const override;
+  std::vector<ContactPair> pairs(const Config& c) const override;
+  double impact_speed(const Config& c) const override;
+  Schedule build(World& w) const override;
+  void set_boundaries(World& w, const Schedule& s, double t) const override;
+  double extent(const World& w, const Schedule& s) const override;
+};
+
+}  // namespace shearcell

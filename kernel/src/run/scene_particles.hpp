@@ -1,0 +1,23 @@
+// Disks listed explicitly (key particles), for verification cases such as a two-disk
+// collision; the rings only with walls.enabled, rotating from t = 0, without compression.
+#pragma once
+#include "run/scene.hpp"
+
+namespace shearcell {
+
+class ParticlesScene final : public Scene {
+ public:
+  static constexpr const char* name = "particles";
+  static constexpr const char* doc = "disks listed in `particles`; rings only with walls.enabled";
+  bool walls_by_default() const override { return false; }
+  double snapshot_start_default() const override { return 0.0; }
+  void check(const Config& c) const override;
+  void derive(Config& c) const override;
+  std::vector<ContactPair> pairs(const Config& c) const override;
+  double impact_speed(const Config& c) const override;
+  Schedule build(World& w) const override;
+  void set_boundaries(World& w, const Schedule& s, double t) const override;
+  double extent(const World& w, const Schedule& s) const override;
+};
+
+}  // namespace shearcell
