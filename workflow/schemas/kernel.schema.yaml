@@ -32,9 +32,9 @@ properties:
     description: "the contact law (Eqs. 1-6)"
     default: {}
     properties:
-      elastic_law: {enum: ["linear"], description: "the elastic normal force", default: "linear"}
+      elastic_law: {enum: ["linear", "hertz"], description: "the elastic normal force", default: "linear"}
       normal_law: {enum: ["paper", "clamp"], description: "the normal dashpot, and its rule where the normal force would attract", default: "paper"}
-      k_n: {type: "number", exclusiveMinimum: 0.0, description: "normal stiffness, Eq. 1", x-unit: "N m-1 (linear)", default: 352.1}
+      k_n: {type: "number", exclusiveMinimum: 0.0, description: "normal stiffness, Eq. 1", x-unit: "N m-1 (linear), N m-3/2 (hertz)", default: 352.1}
       gamma_n: {type: "number", minimum: 0.0, description: "normal damping, Eq. 2", x-unit: "kg s-1", default: 0.19, x-exclusive-with: "contact.e_n"}
       e_n: {type: ["number", "null"], exclusiveMinimum: 0.0, maximum: 1.0, description: "restitution of a species-0 pair, from which gamma_n is derived (linear law: the paper's formula; a law whose t_c depends on the speed: its exact collision at the scene's impact speed)", default: null, x-absent: "contact.gamma_n applies", x-exclusive-with: "contact.gamma_n", x-resolved: "omitted: contact.gamma_n carries the resolved value"}
       tangential_law: {enum: ["none", "regularized", "coulomb", "spring"], description: "the tangential force", default: "regularized"}

@@ -26,6 +26,7 @@
 
 #include "model/laws/damping_clamp.hpp"
 #include "model/laws/damping_paper.hpp"
+#include "model/laws/elastic_hertz.hpp"
 #include "model/laws/elastic_linear.hpp"
 #include "model/laws/tangential_coulomb.hpp"
 #include "model/laws/tangential_none.hpp"
@@ -36,7 +37,7 @@
 namespace shearcell {
 
 // The lists, in the order of their keys' choices (the defaults are in io/keys.cpp).
-using ElasticLaws = TypeList<LinearSpring>;
+using ElasticLaws = TypeList<LinearSpring, HertzSpring>;
 using DampingLaws = TypeList<PaperDashpot, ClampDashpot>;
 using TangentialLaws = TypeList<NoTangential, RegularizedFriction, CoulombFriction, TangentialSpring>;
 
