@@ -24,7 +24,6 @@ endif()
 
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(VERSION_CPP ${CMAKE_BINARY_DIR}/generated/version.cpp)
 add_custom_target(git_revision
@@ -54,7 +53,7 @@ add_library(shearcell_core STATIC
   ${VERSION_CPP})
 add_dependencies(shearcell_core git_revision)
 target_include_directories(shearcell_core PUBLIC kernel/src ${HDF5_INCLUDE_DIRS})
-target_link_libraries(shearcell_core PUBLIC ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(shearcell_core PUBLIC ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)
 
 add_executable(shearcell kernel/src/run/main.cpp)
 target_link_libraries(shearcell PRIVATE shearcell_core)

@@ -25,15 +25,36 @@ TEST(Walls, RotatingRoughRingDragsADisk) {
   EXPECT_LT(angle, 1.0);
 }
 
+// A disk squeezed between the smooth outer ring and two bumps of the rough inner ring, in
+// the valley between the bumps: with both rings at rest it settles and stays there, touching
+// all three (the rings push, and do not drag). The same disk on a turning ring is dragged
+// along (RotatingRoughRingDragsADisk).
 TEST(Walls, StaticRingHoldsADiskAtRest) {
-  nlohmann::json cfg = particles_config({{0.15, 0}}, nlohmann::json::object(), 5);
-  cfg["walls"] = {{"enabled", true}, {"inner", {{"omega", 0.0}}}};
+  const double rin = 0.1032, b = 1e-3, spacing = 5e-3, a = kSmallRadius, overlap = 2e-5;
+  const int bumps = static_cast<int>(std::floor(2 * M_PI * rin / spacing));  // as make_ring counts them
+  const double valley = M_PI / bumps;  // between the bumps at angles 0 and 2 pi / bumps
+  // Centre on the valley's bisector, overlapping each bump by `overlap`.
+  const double half_chord = rin * std::sin(valley), reach = a + b - overlap;
+  const double rd = rin * std::cos(valley) + std::sqrt(reach * reach - half_chord * half_chord);
+  nlohmann::json cfg = particles_config({{rd * std::cos(valley), rd * std::sin(valley)}}, nlohmann::json::object(), 20);
+  cfg["walls"] = {{"enabled", true},
+                  {"inner", {{"radius", rin}, {"omega", 0.0}, {"bump_radius", b}, {"bump_spacing", spacing}}},
+                  {"outer", {{"radius", rd + a - overlap}, {"omega", 0.0}, {"bump_radius", 0.0}}}};
   cfg["bottom_friction"] = {{"mu", 2e-5}};
   Simulation sim(parse_config(cfg));
+  World& w = sim.world();
   sim.init();
-  sim.advance(10000);
-  EXPECT_EQ(sim.world().d.vx[0], 0.0);
-  EXPECT_EQ(sim.world().d.x[0], 0.15);
+  ASSERT_EQ(w.b.n_inner, static_cast<std::size_t>(bumps));
+  sim.advance(static_cast<long>(10.0 / w.dt));  // the radial rattle dies out
+  const double x = w.d.x[0], y = w.d.y[0];
+  sim.advance(static_cast<long>(5.0 / w.dt));
+  const ObservableRow r = sim.observe();
+  EXPECT_EQ(r[5], 3.0) << "the disk should touch two bumps and the outer ring";  // n_contacts
+  EXPECT_NEAR(std::atan2(w.d.y[0], w.d.x[0]), valley, 1e-9) << "the disk left the valley";
+  EXPECT_LT(std::hypot(w.d.x[0] - x, w.d.y[0] - y), 1e-9) << "the disk still moves";
+  EXPECT_LT(std::hypot(w.d.vx[0], w.d.vy[0]), 1e-9);
+  EXPECT_LT(std::abs(w.d.w[0]), 1e-6);
+  EXPECT_GT(r[2], 0.0) << "the contacts should be loaded (elastic energy)";
 }
 
 TEST(BottomFriction, StopsA1cmPerSecondDiskIn51Seconds) {
