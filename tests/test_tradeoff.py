@@ -118,6 +118,34 @@ def test_plan_of_the_paper_sweep():
     assert {pts[f"verlet-200-seed{s}"].kernel["seed"] for s in tc["cell"]["seeds"]} == set(tc["cell"]["seeds"])
 
 
+def test_the_short_sweep_is_its_grid_less_its_skip_list():
+    wf = load_yaml(ROOT / "config" / "paper.yaml")
+    schema = load_yaml(ROOT / "workflow" / "schemas" / "kernel.schema.yaml")
+    tc = tradeoff_plan.load(ROOT / "config" / "tradeoff_short.yaml")
+    short = tradeoff_plan.cell_points(tc, wf, schema)
+    whole = dict(tc, skip=[])
+    full = tradeoff_plan.cell_points(whole, wf, schema)
+    assert set(short) == set(full) - set(tc["skip"]) and len(short) == 34 - len(tc["skip"])
+    assert all(short[p].kernel == full[p].kernel for p in short)
+    # the same points, numerics and cell as config/tradeoff.yaml's where they overlap
+    paper = tradeoff_plan.cell_points(tradeoff_plan.load(ROOT / "config" / "tradeoff.yaml"), wf, schema)
+    for p in set(short) & set(paper):
+        assert short[p].kernel == paper[p].kernel
+
+
+@pytest.mark.parametrize("skip,match", [(["verlet-200-seed1"], "cannot be skipped"),
+                                        (["verlet-60-seed1"], "cannot be skipped"),
+                                        (["verlet-200-seed2"], "cannot be skipped"),
+                                        (["verlet-61-seed1"], "not cell points")])
+def test_skip_refuses_the_reference_points_and_unknown_ids(skip, match):
+    tc = tradeoff_plan.load(ROOT / "config" / "tradeoff.yaml")
+    tc["skip"] = skip
+    wf = load_yaml(ROOT / "config" / "paper.yaml")
+    schema = load_yaml(ROOT / "workflow" / "schemas" / "kernel.schema.yaml")
+    with pytest.raises(tradeoff_plan.TradeoffError, match=match):
+        tradeoff_plan.cell_points(tc, wf, schema)
+
+
 def test_plan_refuses_a_bad_config(tmp_path):
     bad = load_yaml(ROOT / "config" / "tradeoff.yaml")
     bad["converged"] = {"integrator": "verlet", "tc_over_dt": 500}

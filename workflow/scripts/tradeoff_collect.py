@@ -90,7 +90,7 @@ def collect(tc, root):
     root = Path(root)
     seeds = tc["cell"]["seeds"]
     conv = tc["converged"]
-    out = {"name": tc.get("name", ""), "cpu_model": cpu_model(), "config": tc}
+    out = {"name": tc.get("name", ""), "cpu_model": cpu_model(), "config": tc, "skipped": sorted(tc.get("skip", []))}
 
     coll = []
     for pid in tradeoff_plan.collision_ids(tc):
@@ -249,6 +249,8 @@ def markdown(res):
         L.append(f"| {r['id']}{extra} | ok | {g(r['cost'])} | {g(r['ns_per_particle_step'])} | {g(n['vt_log'])} | "
                  f"{g(n['spin'])} | {g(n['phi'])} | {'yes' if r['inside_noise'] else 'no'} | {g(r['check_z_median'])} | "
                  f"{', '.join(r['verdict_flips']) or '—'} |")
+    if res.get("skipped"):
+        L += ["", "Left out of this sweep (config `skip`): " + ", ".join(res["skipped"]) + "."]
     L += ["", f"Cheapest setting inside the noise: **{res['cheapest_inside_noise']}**; least t_c/dt inside it per "
           f"integrator: " + ", ".join(f"{k} {g(v, '{:g}')}" for k, v in res["least_ratio_inside_noise"].items()), ""]
     return "\n".join(L) + "\n"

@@ -4,6 +4,8 @@ Three kinds of points, each one job of workflow/rules/tradeoff.smk:
 - collision `{integrator}-{ratio}`: head-on collisions (every case of `collision`);
 - gas `{integrator}-{ratio}[-skin{x}|-near{f}]`: the elastic gas;
 - cell `{integrator}-{ratio}-seed{s}[-skin{x}|-near{f}]`: the reference cell at that setting.
+`skip` lists cell points left out (the costly ones that add least, where the sweep must fit a
+loaded machine: config/tradeoff_short.yaml); the report says which.
 A point's id names its setting; its kernel config is the workflow config's named run
 `cell.from` with `cell.set`, the schedule and the numerics applied (validated against the
 kernel's schema).
@@ -47,6 +49,7 @@ SCHEMA = {
                                 "window": {"type": "object"},
                                 "seeds": {"type": "array", "items": {"type": "integer"}, "minItems": 2},
                                 "keep_runs": {"type": "boolean"}}},
+        "skip": {"type": "array", "items": {"type": "string"}, "uniqueItems": True},
         "norms": {"type": "object", "additionalProperties": False, "required": ["vt_log", "spin", "phi"],
                   "properties": {k: {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}
                                  for k in ("vt_log", "spin", "phi")}},
@@ -72,6 +75,22 @@ def load(path):
     if tc["converged"]["tc_over_dt"] not in tc["tc_over_dt"] or tc["converged"]["integrator"] not in tc["integrators"]:
         raise TradeoffError(f"{path}: converged must be one of the swept settings")
     return tc
+
+
+def check_skip(tc, ids):
+    """`skip` names cell points of the sweep, never the converged run at the first seed nor the
+    baseline (every error and every list variant is measured against them)."""
+    skip = set(tc.get("skip", []))
+    unknown = sorted(skip - set(ids))
+    if unknown:
+        raise TradeoffError(f"skip: {unknown} are not cell points of the sweep (e.g. {sorted(ids)[:3]})")
+    seeds = tc["cell"]["seeds"]
+    keep = [f"{s['integrator']}-{fmt(s['tc_over_dt'])}-seed{seeds[0]}" for s in (tc["converged"], tc["baseline"])]
+    keep.append(f"{tc['converged']['integrator']}-{fmt(tc['converged']['tc_over_dt'])}-seed{seeds[1]}")
+    if skip & set(keep):
+        raise TradeoffError(f"skip: {sorted(skip & set(keep))} cannot be skipped (the reference, the baseline, "
+                            "and a second converged seed for the noise floor)")
+    return skip
 
 
 def fmt(x):
@@ -122,6 +141,8 @@ def cell_points(tc, wf_config, kernel_schema):
     b = tc["baseline"]
     pts += [Point(f"{b['integrator']}-{fmt(b['tc_over_dt'])}-seed{seeds[0]}{suffix}", b["integrator"],
                   b["tc_over_dt"], seeds[0], s, f) for suffix, s, f in list_variants(tc)]
+    skip = check_skip(tc, [p.id for p in pts])
+    pts = [p for p in pts if p.id not in skip]
     ints = integer_keys(kernel_schema)
     validator = jsonschema.Draft7Validator(kernel_schema)
     for p in pts:
