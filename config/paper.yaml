@@ -17,6 +17,10 @@ profile: paper
 seeds: 4
 seed_offset: 0
 
+# The numerical setting by name (docs/accuracy.md): paper is Table II's, velocity Verlet at
+# t_c/dt = 60; --config preset=fast or preset=converged selects another for every run.
+preset: paper
+
 # Table II. The default fill.phi = 0.811 with the "paper" definition gives Table II's 2911
 # disks and makes the phi study's 0.811 point the reference run itself.
 kernel:
@@ -41,7 +45,6 @@ kernel:
     outer: {radius: 0.2524, omega: 0.0, bump_radius: 0.001, bump_spacing: 0.005, bump_offset: 0.0}
   fill: {initial_speed: 0.01, phi: 0.811, phi_definition: paper}
   protocol: {compression_rate: 0.01, relax_time: 2}
-  numerics: {tc_over_dt: 60, integrator: verlet}
 
 schedules:
   # Non-reference runs: 2 revolutions, the first is transient; kinematics from the second.

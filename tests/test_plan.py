@@ -3,6 +3,7 @@ import pytest
 from plan_helpers import merged, plan_of
 
 from workflow.lib.plan import PlanError, run_id
+from workflow.lib.presets import preset_keys
 
 
 # config/paper.yaml with one seed per point everywhere (the sharing tests count runs)
@@ -75,6 +76,7 @@ def test_run_configs_hold_only_what_the_config_sets():
     written = _keys(cfg["kernel"]) | {"output", "output.snapshots", "output.snapshots.start",
                                        "output.snapshots.interval", "output.snapshots.count",
                                        "output.contacts", "protocol.shear_revolutions"}
+    written |= set(preset_keys(cfg["preset"]))       # the config's `preset: paper` sets these
     plan = plan_of(merged())
     for rid, run in plan.runs.items():
         for study in plan.studies.values():

@@ -2,7 +2,9 @@
 
 A run's kernel config holds what the workflow config sets (its `kernel` section, the study's
 overrides, the schedule, the seed) and nothing else: the kernel fills in every other key with
-its own default (docs/config.md), so the workflow never restates a kernel default.
+its own default (docs/config.md), so the workflow never restates a kernel default. A
+top-level `preset` (fast, paper, converged: workflow/lib/presets.py, docs/accuracy.md) fills
+its numerics keys into every run where the config does not set them.
 
 Each study point is an ensemble of seeds: `seeds: N` on a study (default: the config's
 `seeds`) makes N runs whose kernel `seed` is the resolved config's seed + `seed_offset` + k,
@@ -27,6 +29,8 @@ from dataclasses import dataclass, field
 
 import jsonschema
 import yaml
+
+from workflow.lib.presets import PresetError, apply_preset
 
 # Keys that the schedule owns; they do not change the trajectory, only its length and output.
 SCHEDULE_PATHS = ("protocol.shear_revolutions", "protocol.shear_time", "output")
@@ -203,6 +207,10 @@ class _Resolver:
         cfg = copy.deepcopy(self.config["kernel"])
         for dotted, value in overrides:
             set_path(cfg, dotted, value)
+        try:
+            apply_preset(cfg, self.config.get("preset"), set_path)
+        except PresetError as err:
+            raise PlanError(str(err)) from None
         schedules = self.config["schedules"]
         if schedule_name not in schedules:
             raise PlanError(f"{where}: schedule '{schedule_name}' is not in schedules ({sorted(schedules)})")
