@@ -4,7 +4,8 @@
 # The same collisions, gas and norms; of the reference cell, less the points that cost most and
 # add least:
 # - the converged reference is Verlet at t_c/dt = 100, not 200 (three seeds at 200 were 40% of
-#   the whole sweep; the head-on collision and the gas still measure 200 for every integrator);
+#   the whole sweep): 200 runs at the first seed only, as a point measured against it; the
+#   head-on collision and the gas still measure 200 for every integrator;
 # - gear at 40 and above, euler at 40 and above, and euler at 15 (the cheap end of each curve
 #   stays: where the preset `fast` is decided);
 # - the converged runs of seeds 4 and 5 (3 seeds, 3 pairs, for the noise floor);
@@ -17,7 +18,7 @@ converged: {integrator: verlet, tc_over_dt: 100}
 baseline: {integrator: verlet, tc_over_dt: 60}
 skin: [0.05, 0.2, 0.4]
 near_skin: [0.00625, 0.1, 1.0]
-skip: [verlet-200-seed1, gear-40-seed1, gear-60-seed1, gear-100-seed1, gear-200-seed1,
+skip: [gear-40-seed1, gear-60-seed1, gear-100-seed1, gear-200-seed1,
        euler-15-seed1, euler-40-seed1, euler-60-seed1, euler-100-seed1, euler-200-seed1,
        verlet-100-seed4, verlet-100-seed5,
        verlet-60-seed1-skin0.05, verlet-60-seed1-skin0.2, verlet-60-seed1-skin0.4,

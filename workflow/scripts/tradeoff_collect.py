@@ -113,7 +113,9 @@ def collect(tc, root):
             status[d.name] = json.loads((d / "status.json").read_text())
     prof = {pid: profiles(root / "cell" / pid) for pid, s in status.items() if s["status"] == "ok"}
 
+    skipped = set(tc.get("skip", []))
     conv_ids = [cell_id(conv["integrator"], conv["tc_over_dt"], s) for s in seeds]
+    conv_ids = [c for c in conv_ids if c not in skipped]
     missing = [c for c in conv_ids if c not in prof]
     if missing:
         raise SystemExit(f"tradeoff: the converged runs {missing} did not complete; no reference to measure from")
@@ -136,7 +138,8 @@ def collect(tc, root):
             a = np.vstack(arrs)
             spread[cid] = {"mean": np.nanmean(a, 0).tolist(), "sd": np.nanstd(a, 0, ddof=1).tolist(),
                            "verdicts": [v[cid][1] for v in cv if cid in v]}
-    out["noise_floor"] = {"seeds": seeds, "runs": conv_ids, "norms": floor, "checks": spread}
+    out["noise_floor"] = {"seeds": [int(c.rsplit("seed", 1)[1]) for c in conv_ids], "runs": conv_ids,
+                          "norms": floor, "checks": spread}
 
     ref_checks = check_values(status[ref])
     cells = []
