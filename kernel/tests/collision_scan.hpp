@@ -43,18 +43,9 @@ inline std::pair<double, double> collide_at(double phase, const nlohmann::json& 
     *exact = exact_collision(w.cfg.laws, w.cfg.law, m, 2 * v0);
   }
   sim.init();
-  auto overlap = [&] { return ai + aj - std::hypot(w.d.x[1] - w.d.x[0], w.d.y[1] - w.d.y[0]); };
-  double prev = overlap(), t_in = -1, t_out = -1;
-  for (long k = 0; k < 200000 && t_out < 0; ++k) {
-    const double t0 = w.t;
-    sim.advance(1);
-    const double now = overlap();
-    if (prev <= 0 && now > 0) t_in = t0 + w.dt * (-prev) / (now - prev);
-    if (prev > 0 && now <= 0 && t_in >= 0) t_out = t0 + w.dt * prev / (prev - now);
-    prev = now;
-  }
-  EXPECT_GT(t_out, 0) << "the disks never separated";
-  return {t_out - t_in, (w.d.vx[1] - w.d.vx[0]) / (2 * v0)};
+  const ContactInterval c = contact_interval(sim, ai, aj, 200000);
+  EXPECT_GT(c.t_out, 0) << "the disks never separated";
+  return {c.duration(), (w.d.vx[1] - w.d.vx[0]) / (2 * v0)};
 }
 
 inline ScanResult scan(const nlohmann::json& extra, double ai = kSmallRadius, double aj = kSmallRadius, int si = 0,

@@ -33,4 +33,27 @@ inline double tangential_velocity(const World& w, double vx0, double vy0, double
   return -(vx0 - vx1) * ny + (vy0 - vy1) * nx + w0 * w.d.radius[0] + w1 * w.d.radius[1];
 }
 
+// Steps a two-disk collision (disks 0 and 1, radii ai and aj) until they separate; the
+// first and last instants of overlap, each interpolated within its step. {-1, -1} parts mean
+// the disks never touched or never separated within max_steps.
+struct ContactInterval {
+  double t_in = -1, t_out = -1;
+  double duration() const { return t_out - t_in; }
+};
+inline ContactInterval contact_interval(Simulation& sim, double ai, double aj, long max_steps) {
+  const World& w = sim.world();
+  auto overlap = [&] { return ai + aj - std::hypot(w.d.x[1] - w.d.x[0], w.d.y[1] - w.d.y[0]); };
+  ContactInterval c;
+  double prev = overlap();
+  for (long k = 0; k < max_steps && c.t_out < 0; ++k) {
+    const double t0 = w.t;
+    sim.advance(1);
+    const double now = overlap();
+    if (prev <= 0 && now > 0) c.t_in = t0 + w.dt * (-prev) / (now - prev);
+    if (prev > 0 && now <= 0 && c.t_in >= 0) c.t_out = t0 + w.dt * prev / (prev - now);
+    prev = now;
+  }
+  return c;
+}
+
 }  // namespace shearcell::testing

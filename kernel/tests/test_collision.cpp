@@ -25,21 +25,11 @@ Measured collide(double e_n, double tc_over_dt, const char* law = "paper", const
   Simulation sim(parse_config(cfg));
   World& w = sim.world();
   sim.init();
-  auto overlap = [&] { return 2 * kSmallRadius - std::hypot(w.d.x[1] - w.d.x[0], w.d.y[1] - w.d.y[0]); };
-  double prev = overlap(), t_in = -1, t_out = -1;
-  for (long k = 0; k < 200000 && t_out < 0; ++k) {
-    const double t0 = w.t;
-    sim.advance(1);
-    const double now = overlap();
-    // Crossings of zero overlap, interpolated within the step.
-    if (prev <= 0 && now > 0) t_in = t0 + w.dt * (-prev) / (now - prev);
-    if (prev > 0 && now <= 0 && t_in >= 0) t_out = t0 + w.dt * prev / (prev - now);
-    prev = now;
-  }
-  EXPECT_GT(t_out, 0) << "the disks never separated";
+  const ContactInterval contact_time = contact_interval(sim, kSmallRadius, kSmallRadius, 200000);
+  EXPECT_GT(contact_time.t_out, 0) << "the disks never separated";
   const double v_after = w.d.vx[1] - w.d.vx[0];  // no force after separation: half-step = full-step
   const Config& c = w.cfg;
-  return {t_out - t_in, v_after / (2 * v0), exact_collision(c.laws, c.law, kSmallMass / 2, 2 * v0)};
+  return {contact_time.duration(), v_after / (2 * v0), exact_collision(c.laws, c.law, kSmallMass / 2, 2 * v0)};
 }
 
 void expect_collision(double e_n, double tc_over_dt, double tol_e, double tol_t, const char* law = "paper") {

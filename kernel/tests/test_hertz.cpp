@@ -33,18 +33,9 @@ Measured collide(double v0, nlohmann::json contact, double tc_over_dt = 60) {
   Simulation sim(parse_config(cfg));
   World& w = sim.world();
   sim.init();
-  auto overlap = [&] { return 2 * kSmallRadius - std::hypot(w.d.x[1] - w.d.x[0], w.d.y[1] - w.d.y[0]); };
-  double prev = overlap(), t_in = -1, t_out = -1;
-  for (long k = 0; k < 400000 && t_out < 0; ++k) {
-    const double t0 = w.t;
-    sim.advance(1);
-    const double now = overlap();
-    if (prev <= 0 && now > 0) t_in = t0 + w.dt * (-prev) / (now - prev);
-    if (prev > 0 && now <= 0 && t_in >= 0) t_out = t0 + w.dt * prev / (prev - now);
-    prev = now;
-  }
-  EXPECT_GT(t_out, 0) << "the disks never separated";
-  return {t_out - t_in, (w.d.vx[1] - w.d.vx[0]) / (2 * v0), w.cfg};
+  const ContactInterval c = contact_interval(sim, kSmallRadius, kSmallRadius, 400000);
+  EXPECT_GT(c.t_out, 0) << "the disks never separated";
+  return {c.duration(), (w.d.vx[1] - w.d.vx[0]) / (2 * v0), w.cfg};
 }
 
 double analytic_tc(double m, double v) {
