@@ -100,3 +100,46 @@ def test_workflow_takes_a_preset_by_name(workdir):
     out = res.stdout + res.stderr
     for rid in fast.runs:
         assert f"results/runs/{rid}/run.h5" in out
+
+
+KERNEL = ROOT / "build" / "bin" / "shearcell"
+
+
+def kernel_resolved(tmp_path, cfg):
+    import json
+    import subprocess
+    path = tmp_path / "config.json"
+    path.write_text(json.dumps(cfg))
+    res = subprocess.run([str(KERNEL), "validate", str(path)], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    out = json.loads(res.stdout)
+    out["numerics"].pop("preset", None)
+    return out
+
+
+@pytest.mark.skipif(not KERNEL.exists(), reason="build/bin/shearcell not built (./install.sh)")
+@pytest.mark.parametrize("name", sorted(PRESETS))
+def test_kernel_preset_resolves_as_the_workflow_expands_it(tmp_path, name):
+    # a hand-written kernel config with numerics.preset runs what the workflow's `preset` writes
+    from workflow.lib.presets import apply_preset
+
+    def set_path(cfg, dotted, value):
+        *head, last = dotted.split(".")
+        for k in head:
+            cfg = cfg.setdefault(k, {})
+        cfg[last] = value
+
+    by_kernel = kernel_resolved(tmp_path, {"numerics": {"preset": name}})
+    by_workflow = kernel_resolved(tmp_path, apply_preset({}, name, set_path))
+    assert by_kernel == by_workflow
+    # and a preset is not a no-op: the setting differs from the kernel's own defaults
+    if name != "paper":
+        assert by_kernel["numerics"]["dt"] != kernel_resolved(tmp_path, {})["numerics"]["dt"]
+
+
+def test_workflow_presets_are_the_kernels_table():
+    # the workflow reads them from the generated kernel schema; the kernel's header is the source
+    header = (ROOT / "kernel" / "src" / "numerics" / "presets.hpp").read_text()
+    for name, keys in PRESETS.items():
+        assert f'{{"{name}", ' in header
+        assert f'"{keys["numerics.integrator"]}", {keys["numerics.tc_over_dt"]}}}' in header, name

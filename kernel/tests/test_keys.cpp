@@ -11,6 +11,7 @@
 #include "io/config.hpp"
 #include "io/keys.hpp"
 #include "numerics/integrators.hpp"
+#include "numerics/presets.hpp"
 #include "run/scenes.hpp"
 
 using namespace shearcell;
@@ -202,6 +203,32 @@ TEST(Keys, DerivedDefaultsFollowTheKeysTheyDeriveFrom) {
   EXPECT_FALSE(p.walls_enabled);
   EXPECT_EQ(p.snap_start, 0.0);
   EXPECT_DOUBLE_EQ(p.particles[0].mass, 0.0036 / 9.81);
+}
+
+// numerics.preset fills the integrator and t_c/dt where the config does not give them: an
+// explicit key wins, numerics.dt suppresses the t_c/dt, and no preset resolves as Table II.
+TEST(Keys, PresetsFillTheirNumericsUnlessGiven) {
+  for (const Preset& p : kPresets) {
+    const Config c = parse_config({{"numerics", {{"preset", p.name}}}});
+    EXPECT_EQ(integrator_name(c.integrator), p.integrator) << p.name;
+    EXPECT_DOUBLE_EQ(c.tc_over_dt, p.tc_over_dt) << p.name;
+    const Config spelled = parse_config({{"numerics", {{"integrator", p.integrator}, {"tc_over_dt", p.tc_over_dt}}}});
+    EXPECT_DOUBLE_EQ(c.dt, spelled.dt) << p.name;
+    EXPECT_EQ(c.resolved["numerics"]["preset"], p.name);
+    EXPECT_EQ(parse_config(c.resolved).resolved, c.resolved) << p.name;  // reads back to itself
+  }
+  const Config none = parse_config(json::object());
+  EXPECT_EQ(none.preset, "");
+  EXPECT_DOUBLE_EQ(none.tc_over_dt, 60.0);
+  EXPECT_EQ(integrator_name(none.integrator), "verlet");
+  EXPECT_TRUE(none.resolved["numerics"]["preset"].is_null());
+  const Config given = parse_config({{"numerics", {{"preset", "converged"}, {"tc_over_dt", 30}, {"integrator", "gear"}}}});
+  EXPECT_DOUBLE_EQ(given.tc_over_dt, 30.0);
+  EXPECT_EQ(integrator_name(given.integrator), "gear");
+  EXPECT_DOUBLE_EQ(parse_config({{"numerics", {{"preset", "fast"}, {"dt", 2e-5}}}}).dt, 2e-5);
+  const std::string m = error_of({{"numerics", {{"preset", "fastest"}}}});
+  EXPECT_EQ(m.rfind("numerics.preset: must be one of \"fast\", \"paper\", \"converged\", got \"fastest\"", 0), 0u)
+      << m;
 }
 
 // Counts are read as int64 and checked against their range before they become an int: a

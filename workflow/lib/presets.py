@@ -6,18 +6,24 @@ config where neither the config's `kernel` section nor a run's or study's `set` 
 (an explicit key wins; a config that sets numerics.dt keeps it, and no t_c/dt is added). The
 plan writes the keys themselves into the run config, so a run id names the setting it ran.
 """
+from pathlib import Path
 
-# name -> {dotted kernel key: value}; docs/accuracy.md "Presets" gives the measurement of each.
-PRESETS = {
-    # the cheapest setting whose reference-cell profiles stay inside the seed-to-seed spread:
-    # Verlet at the floor (Euler at 10 is inside too and costs the same per step; its contact
-    # time is 3.5 times as far off)
-    "fast": {"numerics.integrator": "verlet", "numerics.tc_over_dt": 10.0},
-    # Table II of the paper
-    "paper": {"numerics.integrator": "verlet", "numerics.tc_over_dt": 60.0},
-    # the sweep's reference setting (t_c/dt = 200)
-    "converged": {"numerics.integrator": "verlet", "numerics.tc_over_dt": 200.0},
-}
+import yaml
+
+# name -> {dotted kernel key: value}. The kernel's table (kernel/src/numerics/presets.hpp) is the
+# only place they are written; its generated schema carries them as numerics.preset's
+# x-presets, so the workflow's `preset` and the kernel's numerics.preset cannot drift apart.
+KERNEL_SCHEMA = Path(__file__).resolve().parents[1] / "schemas" / "kernel.schema.yaml"
+
+
+def _load_presets(path=KERNEL_SCHEMA):
+    with open(path) as f:
+        schema = yaml.safe_load(f)
+    prop = schema["properties"]["numerics"]["properties"]["preset"]
+    return {name: dict(keys) for name, keys in prop["x-presets"].items()}
+
+
+PRESETS = _load_presets()
 
 
 class PresetError(ValueError):

@@ -80,10 +80,10 @@ properties:
   profile: {type: string, description: "name of this config (paper, smoke); written into every reduced file", default: paper}
   seeds: {type: integer, minimum: 1, description: "independent runs (kernel seeds) per study point, for studies that do not set their own (docs/statistics.md)", default: 1}
   preset:
-    enum: [fast, paper, converged, null]
+    allOf: [{$ref: "kernel.schema.yaml#/properties/numerics/properties/preset"}]
     description: >
-      the numerical setting of every run, by name (workflow/lib/presets.py, measured in
-      docs/accuracy.md): fast (the cheapest t_c/dt inside the seed noise), paper (Table II:
+      the numerical setting of every run, by name (the kernel's numerics.preset: its choices and
+      what each sets are the kernel schema's x-presets; measured in docs/accuracy.md): fast (the cheapest t_c/dt inside the seed noise), paper (Table II:
       verlet, t_c/dt = 60), converged (verlet, t_c/dt = 200); a numerics key that the kernel
       section or a run's or study's set gives wins; null: the kernel's defaults
     default: null

@@ -106,9 +106,18 @@ properties:
     description: "time step, integrator, neighbour lists"
     default: {}
     properties:
+      preset:
+        enum: ["fast", "paper", "converged", null]
+        description: "a named numerical setting (docs/accuracy.md): sets numerics.integrator and numerics.tc_over_dt where the config does not give them (numerics.dt suppresses its t_c/dt)"
+        default: null
+        x-absent: "numerics.tc_over_dt and numerics.integrator take their own defaults"
+        x-presets:
+          converged: {"numerics.integrator": "verlet", "numerics.tc_over_dt": 200.0}
+          fast: {"numerics.integrator": "verlet", "numerics.tc_over_dt": 10.0}
+          paper: {"numerics.integrator": "verlet", "numerics.tc_over_dt": 60.0}
       dt: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "time step", x-unit: "s", default: null, x-absent: "t_c / tc_over_dt", x-exclusive-with: "numerics.tc_over_dt"}
-      tc_over_dt: {type: "number", minimum: 10.0, description: "dt = t_c / tc_over_dt, t_c of the shortest contact (the lightest pair of disks, or a disk and a wall); at least 10, and 20 with gear (docs/accuracy.md)", default: 60.0, x-exclusive-with: "numerics.dt", x-resolved: "omitted: numerics.dt carries the resolved value"}
-      integrator: {enum: ["verlet", "gear", "euler"], description: "the time integrator", default: "verlet"}
+      tc_over_dt: {type: ["number", "null"], minimum: 10.0, description: "dt = t_c / tc_over_dt, t_c of the shortest contact (the lightest pair of disks, or a disk and a wall); at least 10, and 20 with gear (docs/accuracy.md)", default: null, x-default: "the preset's, else 60 (Table II)", x-exclusive-with: "numerics.dt", x-resolved: "omitted: numerics.dt carries the resolved value"}
+      integrator: {enum: ["verlet", "gear", "euler", null], description: "the time integrator", default: null, x-default: "the preset's, else verlet (Table II)"}
       skin: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "Verlet-table skin: the table is rebuilt when a particle has moved more than skin/2", x-unit: "m", default: null, x-default: "0.1 species[0].diameter"}
       near_skin: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "the force pass evaluates the table entries within this gap, refreshed when a disk moved half of it; at most skin (equal: no near list)", x-unit: "m", default: null, x-default: "numerics.skin / 40"}
       max_overlap_fraction: {type: "number", exclusiveMinimum: 0.0, maximum: 1.0, description: "a run stops (exit 3) when an overlap exceeds this fraction of the smallest radius", default: 0.5}

@@ -59,6 +59,7 @@ struct Config {
   double shear_time = 0;       // resolved from revolutions if not given
   double shear_revolutions = 2;
 
+  std::string preset;          // numerics.preset (numerics/presets.hpp); empty: none given
   double dt = 0;               // resolved
   double tc_over_dt = 60;
   std::size_t integrator = 0;  // index into Integrators (numerics/integrators.hpp)

@@ -45,6 +45,7 @@ struct K {
   K& le(double x) { return k.has_hi = true, k.hi_open = false, k.hi = x, *this; }
   K& exclusive(std::string other) { return k.exclusive = std::move(other), *this; }
   K& scene(std::string s) { return k.scene = std::move(s), *this; }
+  K& annotate(const std::string& name, nlohmann::json v) { return k.annotations[name] = std::move(v), *this; }
   K& omit() { return k.emit = Key::Emit::Omit, *this; }
   K& null_in_resolved() { return k.emit = Key::Emit::Null, *this; }
   operator Key() const { return k; }  // NOLINT: the table is a list of K

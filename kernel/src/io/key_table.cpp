@@ -279,6 +279,7 @@ ojson property_schema(const Key& k) {
     case KeyType::Choice: {
       ojson e = ojson::array();
       for (const KeyChoice& ch : k.choices) e.push_back(ch.name);
+      if (nullable(k)) e.push_back(nullptr);  // a null counts as absent
       s["enum"] = e;
       break;
     }
@@ -314,6 +315,7 @@ ojson property_schema(const Key& k) {
   if (!partner(k).empty()) s["x-exclusive-with"] = partner(k);
   if (!k.scene.empty()) s["x-scene"] = k.scene;
   if (k.emit == Key::Emit::Omit) s["x-resolved"] = "omitted: " + partner(k) + " carries the resolved value";
+  for (const auto& [name, v] : k.annotations.items()) s[name] = to_ojson(v);
   return s;
 }
 

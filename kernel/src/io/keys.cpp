@@ -7,6 +7,7 @@
 #include "io/key_builder.hpp"
 #include "model/laws/laws.hpp"
 #include "numerics/integrators.hpp"
+#include "numerics/presets.hpp"
 #include "run/scene.hpp"
 #include "run/scenes.hpp"
 
@@ -74,6 +75,31 @@ std::vector<Key> ring_keys(const std::string& ring, double radius, double omega,
           .unit("m").def(0.0)
           .doc("bump centre radius minus ring radius, within +-bump_radius; 0: half of each bump in the gap"),
   };
+}
+
+// A field of the config's preset, or `otherwise` when it names none.
+template <class T>
+T preset_or(const Config& c, T Preset::*field, T otherwise) {
+  const Preset* p = find_preset(c.preset);
+  return p ? p->*field : otherwise;
+}
+
+// numerics.preset: absent unless given (the resolved config then carries null), so that a
+// config without it resolves as before; its x-presets annotation is what the workflow expands.
+Key preset_key() {
+  std::vector<KeyChoice> choices;
+  json sets = json::object();
+  for (const Preset& p : kPresets) {
+    choices.push_back({p.name, p.doc});
+    sets[p.name] = {{"numerics.integrator", p.integrator}, {"numerics.tc_over_dt", p.tc_over_dt}};
+  }
+  K b = choice("numerics.preset", choices, FIELD(c.preset))
+            .absent("numerics.tc_over_dt and numerics.integrator take their own defaults")
+            .annotate("x-presets", sets)
+            .doc("a named numerical setting (docs/accuracy.md): sets numerics.integrator and numerics.tc_over_dt "
+                 "where the config does not give them (numerics.dt suppresses its t_c/dt)");
+  b.k.get = [](const Config& c, std::size_t) { return c.preset.empty() ? json(nullptr) : json(c.preset); };
+  return b;
 }
 
 std::vector<Key> make_table() {
@@ -185,14 +211,21 @@ std::vector<Key> make_table() {
           .doc("length of the shear phase (particles: of the run)"),
 
       object("numerics", "time step, integrator, neighbour lists"),
+      preset_key(),
       number("numerics.dt", FIELD(c.dt)).unit("s").gt(0)
           .absent("t_c / tc_over_dt").exclusive("numerics.tc_over_dt")
           .doc("time step"),
-      number("numerics.tc_over_dt", FIELD(c.tc_over_dt)).def(60.0).ge(10).omit()
+      number("numerics.tc_over_dt", FIELD(c.tc_over_dt)).ge(10).omit()
+          .derived("the preset's, else 60 (Table II)",
+                   [](const Config& c, std::size_t) -> json { return preset_or(c, &Preset::tc_over_dt, 60.0); })
           .doc("dt = t_c / tc_over_dt, t_c of the shortest contact (the lightest pair of disks, or a disk and a "
                "wall); at least 10, and 20 with gear (docs/accuracy.md)"),
       choice("numerics.integrator", choices_of(Integrators{}), FIELD(c.integrator))
-          .def("verlet").doc("the time integrator"),
+          .derived("the preset's, else verlet (Table II)",
+                   [](const Config& c, std::size_t) -> json {
+                     return std::string(preset_or<const char*>(c, &Preset::integrator, "verlet"));
+                   })
+          .doc("the time integrator"),
       number("numerics.skin", FIELD(c.skin)).unit("m").gt(0)
           .derived("0.1 species[0].diameter",
                    [](const Config& c, std::size_t) -> json { return 0.1 * c.species.front().diameter; })

@@ -59,6 +59,9 @@ struct Key {
 
   std::string exclusive;  // full path of a key that must not be given together with this one
   std::string scene;      // non-empty: allowed only with this scene (and required there if Required)
+  // Data the workflow reads from the generated schema, as "x-..." members of the key's
+  // property (numerics.preset: what each preset sets).
+  nlohmann::json annotations = nlohmann::json::object();
 
   // How the resolved config (keys_to_json) carries it.
   enum class Emit {
