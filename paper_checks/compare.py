@@ -1,0 +1,79 @@
+"""Do two full runs give the same verdicts? Compares two results/checks.json, e.g. of the
+paper run with seed_offset 0 and 100 (README "Verdicts that hold"):
+
+    python3 -m paper_checks.compare A/results/checks.json B/results/checks.json --md compare.md
+
+Prints (or writes) a markdown table of every check's verdict and value in both, the claims of
+each, and the checks whose verdicts differ. Exit 0 when every verdict is the same, 1 when one
+differs, 2 when the two files do not hold the same checks.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from .report import _cell, claim_summary, claims_line, seeds_cell, summary, summary_line
+
+
+def load(path):
+    with open(path, encoding="utf-8") as f:
+        doc = json.load(f)
+    return doc, {r["id"]: r for r in doc["claims"]}
+
+
+def compare(a_path, b_path, names=("A", "B")):
+    """(markdown lines, ids whose verdicts differ, ids in only one file)"""
+    (da, a), (db, b) = load(a_path), load(b_path)
+    only = sorted(set(a) ^ set(b))
+    both = [i for i in a if i in b]
+    differ = [i for i in both if a[i]["verdict"] != b[i]["verdict"]]
+    na, nb = names
+    lines = [f"# Verdicts of two runs: {na} and {nb}", ""]
+    for n, d, recs, path in ((na, da, a, a_path), (nb, db, b, b_path)):
+        rs = list(recs.values())
+        lines.append(f"- **{n}** (`{path}`, source `{d.get('source', 'unknown')}`): {summary_line(summary(rs))} "
+                     f"{claims_line(claim_summary(rs))}")
+    lines += ["", f"**{len(both) - len(differ)} of {len(both)} verdicts the same**"
+              + (f"; differ: {', '.join(differ)}" if differ else "") + "."
+              + (f" In one file only: {', '.join(only)}." if only else ""), ""]
+    lines += [f"| id | claim | {na}: verdict (seeds) | {na}: ours ± error | {nb}: verdict (seeds) | {nb}: ours ± error | same |",
+              "|---|---|---|---|---|---|---|"]
+    for i in both:
+        ra, rb = a[i], b[i]
+        lines.append("| " + " | ".join(_cell(v) for v in (
+            i, ra["claim"], f"**{ra['verdict']}** ({seeds_cell(ra)})", ra["ours"] or "—",
+            f"**{rb['verdict']}** ({seeds_cell(rb)})", rb["ours"] or "—",
+            "yes" if ra["verdict"] == rb["verdict"] else "**no**")) + " |")
+    ca = {c["claim"]: c for c in claim_summary(list(a.values()))}
+    cb = {c["claim"]: c for c in claim_summary(list(b.values()))}
+    lines += ["", f"| claim | {na} | {nb} | same |", "|---|---|---|---|"]
+    for n in sorted(set(ca) | set(cb)):
+        sa, sb = (ca.get(n) or {}).get("status", "—"), (cb.get(n) or {}).get("status", "—")
+        lines.append(f"| {n} | {sa} | {sb} | {'yes' if sa == sb else '**no**'} |")
+    return lines, differ, only
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="paper_checks.compare", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("a")
+    p.add_argument("b")
+    p.add_argument("--names", default="A,B", help="labels of the two runs, comma-separated")
+    p.add_argument("--md", help="write the table here instead of stdout")
+    args = p.parse_args(argv)
+    names = tuple(args.names.split(",", 1)) if "," in args.names else (args.names, "B")
+    lines, differ, only = compare(args.a, args.b, names)
+    text = "\n".join(lines) + "\n"
+    if args.md:
+        with open(args.md, "w", encoding="utf-8") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
+    print(f"paper_checks.compare: {len(differ)} verdicts differ" + (f", {len(only)} checks in one file only" if only else ""),
+          file=sys.stderr)
+    return 2 if only else (1 if differ else 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,80 @@
+"""Claims counted from their checks, and the comparison of two runs' verdicts
+(paper_checks/report.py claim_summary, paper_checks/compare.py)."""
+import json
+
+import pytest
+
+from paper_checks import compare, report
+
+
+def rec(id, claim, verdict, seeds=(4, 4)):
+    return {"id": id, "claim": claim, "figure": "1", "paper": "", "ours": "1.0", "expected": "",
+            "verdict": verdict, "reason": "", "seeds": list(seeds) if seeds else None,
+            "seeds_to_decide": 9 if verdict == "INCONCLUSIVE" else None,
+            "projected": "PASS" if verdict == "INCONCLUSIVE" else None}
+
+
+RECORDS = [rec("a1", 1, "PASS"), rec("a2", 1, "PASS"),
+           rec("b1", 2, "PASS"), rec("b2", 2, "FAIL"),
+           rec("c1", 3, "INCONCLUSIVE"), rec("c2", 3, "PASS"),
+           rec("d1", 4, "NOT COMPUTABLE", None),
+           rec("e1", 5, "FAIL"), rec("e2", 5, "INCONCLUSIVE"),
+           rec("x1", "experiment", "FAIL")]
+
+
+def test_a_claim_is_reproduced_only_when_every_check_passes():
+    rows = {r["claim"]: r for r in report.claim_summary(RECORDS)}
+    assert sorted(rows) == [1, 2, 3, 4, 5]          # the experiment's claims are not counted
+    assert rows[1]["status"] == "reproduced"
+    assert rows[2]["status"] == "not reproduced" and rows[2]["not_passing"] == ["b2"]
+    assert rows[3]["status"] == "undecided"
+    assert rows[4]["status"] == "not computable"
+    assert rows[5]["status"] == "not reproduced"     # a FAIL outweighs an INCONCLUSIVE
+    assert rows[2]["PASS"] == 1 and rows[2]["FAIL"] == 1 and rows[2]["checks"] == 2
+    line = report.claims_line(report.claim_summary(RECORDS))
+    assert line.startswith("1 of 5 claims reproduced") and "2 not reproduced" in line and "1 undecided" in line
+
+
+def test_checks_files_carry_the_claims(tmp_path):
+    js, md = tmp_path / "c.json", tmp_path / "c.md"
+    report.write_json(js, RECORDS, {"results": "r"})
+    report.write_markdown(md, RECORDS, {"results": "r", "n_sigma": 2})
+    doc = json.loads(js.read_text())
+    assert [c["status"] for c in doc["claim_summary"]][:2] == ["reproduced", "not reproduced"]
+    text = md.read_text()
+    assert "1 of 5 claims reproduced" in text and "## Claims" in text
+    assert "| 2 | 2 | 1 | 1 | 0 | 0 | not reproduced | b2 |" in text
+
+
+def write(path, records, source="x"):
+    report.write_json(path, records, {"results": str(path.parent), "source": source})
+    return path
+
+
+def test_same_verdicts_exit_0_and_say_so(tmp_path):
+    a = write(tmp_path / "a.json", RECORDS)
+    b = write(tmp_path / "b.json", [dict(r, ours="2.0") for r in RECORDS])   # values may differ
+    assert compare.main([str(a), str(b), "--md", str(tmp_path / "cmp.md")]) == 0
+    text = (tmp_path / "cmp.md").read_text()
+    assert f"**{len(RECORDS)} of {len(RECORDS)} verdicts the same**." in text
+    assert "**no**" not in text
+
+
+def test_a_flipped_verdict_exits_1_and_is_named(tmp_path, capsys):
+    a = write(tmp_path / "a.json", RECORDS)
+    flipped = [dict(r, verdict="PASS") if r["id"] == "b2" else r for r in RECORDS]
+    b = write(tmp_path / "b.json", flipped)
+    assert compare.main([str(a), str(b), "--names", "s0,s100"]) == 1
+    out = capsys.readouterr().out
+    assert "differ: b2" in out
+    assert "| b2 | 2 | **FAIL** (4) | 1.0 | **PASS** (4) | 1.0 | **no** |" in out
+    assert "| 2 | not reproduced | reproduced | **no** |" in out      # the claim flips with it
+    assert "s0" in out and "s100" in out
+
+
+def test_different_check_sets_exit_2(tmp_path):
+    a = write(tmp_path / "a.json", RECORDS)
+    b = write(tmp_path / "b.json", RECORDS[:-1])
+    assert compare.main([str(a), str(b)]) == 2
+    with pytest.raises(SystemExit):
+        compare.main([str(a)])
