@@ -13,6 +13,15 @@ particle-step):
 
   /usr/bin/python3 bench/scaling.py [--sizes 3000,30000,300000,1000000] [--repeat 3]
                                     [--side-by-side 3000,30000] [--json out.json]
+
+Large cells: the preparation of 10^6 disks is ~20 CPU-min, and a fast compression leaves the
+packing agitated (its lists rebuilt 50x as often as the reference's), so prepare them once as
+runs, resumable, and time their last snapshots; --mu-bottom 0.5 quenches the agitation in the
+relaxation (same code path: bottom friction is on at 2e-5 too), and every N gets the same
+protocol, so the cells compare:
+
+  /usr/bin/python3 bench/scaling.py --prepare DIR --mu-bottom 0.5 --relax 1   # nice, resumable
+  /usr/bin/python3 bench/scaling.py --states DIR [--side-by-side ...]         # on a quiet machine
 """
 import argparse
 import json
@@ -34,14 +43,14 @@ def outer_radius(n):
     return math.sqrt(R_IN ** 2 + (n / N_REF) * (R_OUT ** 2 - R_IN ** 2))
 
 
-def cell_config(n, compress=2.0, relax=0.5):
+def cell_config(n, compress=2.0, relax=0.5, mu_bottom=2e-5):
     r_out = outer_radius(n)
     # The lattice fill is looser than the packing (phi 0.66 against 0.80): it starts at
     # R_fill ~ sqrt(R_in^2 + 1.22 (R_out^2 - R_in^2)); compress that gap in `compress` s.
     r_fill = math.sqrt(R_IN ** 2 + 1.23 * (r_out ** 2 - R_IN ** 2))
     return {"fill": {"phi": 0.811},
             "walls": {"outer": {"radius": r_out}},
-            "bottom_friction": {"mu": 2e-5},
+            "bottom_friction": {"mu": mu_bottom},
             "protocol": {"compression_rate": max(0.01, (r_fill - r_out) / compress), "relax_time": relax,
                          "shear_time": 600.0},
             "output": {"snapshots": {"count": 0}}}
@@ -51,8 +60,32 @@ def steps_for(n, particle_steps=2e9):
     return max(2000, min(40000, int(particle_steps / n)))  # at most 40k steps
 
 
+def prepared_run(n, a, out_dir):
+    """cell_<n>.h5: the cell after compression, relaxation and --warm s of shear, one snapshot."""
+    out = out_dir / f"cell_{n}.h5"
+    if out.exists():
+        return out
+    cfg = cell_config(n, a.compress, a.relax, a.mu_bottom)
+    cfg["protocol"]["shear_time"] = a.warm
+    cfg["output"] = {"snapshots": {"start": a.warm, "count": 1}, "checkpoint_interval": 0.25}
+    path = out_dir / f"cell_{n}.json"
+    path.write_text(json.dumps(cfg))
+    log = out_dir / f"cell_{n}.log"
+    with open(log, "a") as f:
+        r = subprocess.run(["nice", "-n", "19", str(KERNEL), "run", str(path), "-o", str(out), "--resume-or-start"],
+                           stdout=f, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        sys.exit(f"scaling: preparing {n} disks failed (exit {r.returncode}), see {log}")
+    return out
+
+
+def source_args(src):
+    """`bench` arguments of a cell: a config it prepares itself, or a prepared run's last snapshot."""
+    return ["--state", str(src), "--frame", "-1"] if str(src).endswith(".h5") else ["--config", str(src)]
+
+
 def bench(cfg_path, steps, repeat, cpu, warm):
-    cmd = ["taskset", "-c", str(cpu), str(KERNEL), "bench", "--config", str(cfg_path), "--warm", str(warm),
+    cmd = ["taskset", "-c", str(cpu), str(KERNEL), "bench", *source_args(cfg_path), "--warm", str(warm),
            "--steps", str(steps), "--repeat", str(repeat)]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
@@ -72,7 +105,7 @@ def bench(cfg_path, steps, repeat, cpu, warm):
 
 def side_by_side(cfg_path, steps, repeat, warm):
     """Two benches of the same cell at once, on cores 0 and 1."""
-    procs = [subprocess.Popen(["taskset", "-c", str(c), str(KERNEL), "bench", "--config", str(cfg_path), "--warm",
+    procs = [subprocess.Popen(["taskset", "-c", str(c), str(KERNEL), "bench", *source_args(cfg_path), "--warm",
                                str(warm), "--steps", str(steps), "--repeat", str(repeat)],
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for c in (0, 1)]
     out = []
@@ -94,17 +127,32 @@ def main():
     p.add_argument("--relax", type=float, default=0.5, help="seconds of relaxation")
     p.add_argument("--warm", type=float, default=0.5, help="seconds of shear before timing")
     p.add_argument("--particle-steps", type=float, default=2e9, help="timed per round (at least 2000 steps)")
+    p.add_argument("--mu-bottom", type=float, default=2e-5, help="bottom friction of the cells (0.5 quenches)")
+    p.add_argument("--prepare", help="only prepare each cell as DIR/cell_N.h5 (resumable), at nice 19")
+    p.add_argument("--states", help="time the prepared cells DIR/cell_N.h5 instead of preparing in the bench")
     p.add_argument("--json")
     a = p.parse_args()
     cpu_model = next((l.split(":", 1)[1].strip() for l in subprocess.run(["lscpu"], capture_output=True, text=True)
                       .stdout.splitlines() if l.startswith("Model name")), "?")
     print(f"CPU: {cpu_model}; load {os.getloadavg()[0]:.2f}", flush=True)
     work = Path(tempfile.mkdtemp(prefix="scaling_"))
-    results = {"cpu": cpu_model, "sizes": []}
+    results = {"cpu": cpu_model, "sizes": [], "states": a.states, "mu_bottom": a.mu_bottom,
+               "protocol": {"compress": a.compress, "relax": a.relax, "warm": a.warm}}
     pairs = {int(x) for x in a.side_by_side.split(",") if x}
-    for n in (int(x) for x in a.sizes.split(",")):
-        cfg = work / f"cell_{n}.json"
-        cfg.write_text(json.dumps(cell_config(n, a.compress, a.relax)))
+    sizes = [int(x) for x in a.sizes.split(",")]
+    if a.prepare:
+        Path(a.prepare).mkdir(parents=True, exist_ok=True)
+        for n in sizes:
+            print(f"prepared {prepared_run(n, a, Path(a.prepare))}", flush=True)
+        return
+    for n in sizes:
+        if a.states:
+            cfg = Path(a.states) / f"cell_{n}.h5"
+            if not cfg.exists():
+                sys.exit(f"scaling: {cfg} is missing: run --prepare {a.states} first")
+        else:
+            cfg = work / f"cell_{n}.json"
+            cfg.write_text(json.dumps(cell_config(n, a.compress, a.relax, a.mu_bottom)))
         steps = steps_for(n, a.particle_steps)
         r = bench(cfg, steps, a.repeat, a.cpu, a.warm)
         r.update({"requested": n, "outer_radius": outer_radius(n), "steps": steps, "load": os.getloadavg()[0]})

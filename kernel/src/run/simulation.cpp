@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "io/os_file.hpp"
 
@@ -219,6 +220,15 @@ int Simulation::run(const RunOptions& o) {
                    100.0 * w_.step / n_end, rate, hms((n_end - w_.step) / rate).c_str());
     }
   }
+  // The last snapshot may fall on the end of shear (the config allows it), a step the loop
+  // above never stands on; anything left unrecorded would be a file short of its schedule.
+  if (next_snap < snaps.size() && snaps[next_snap] == w_.step) {
+    record(true, false);
+    ++next_snap;
+  }
+  if (next_snap != snaps.size())
+    throw std::logic_error("snapshot " + std::to_string(next_snap) + " at step " + std::to_string(snaps[next_snap]) +
+                           " lies beyond the run's last step " + std::to_string(w_.step));
   if (out_.compressed_pos.empty())
     for (std::size_t i = 0; i < w_.d.n; ++i) {
       out_.compressed_pos.push_back(w_.d.x[i]);
