@@ -5,7 +5,9 @@ paper run with seed_offset 0 and 100 (README "Verdicts that hold"):
 
 Prints (or writes) a markdown table of every check's verdict and value in both, the claims of
 each, and the checks whose verdicts differ. Exit 0 when every verdict is the same, 1 when one
-differs, 2 when the two files do not hold the same checks.
+differs, 2 when the two files do not hold the same checks. --computable-in-both compares only
+the checks that are not NOT COMPUTABLE in either (a second run still under way: the checks of
+the studies it has finished).
 """
 from __future__ import annotations
 
@@ -13,6 +15,7 @@ import argparse
 import json
 import sys
 
+from .model import NOT_COMPUTABLE
 from .report import _cell, claim_summary, claims_line, seeds_cell, summary, summary_line
 
 
@@ -22,11 +25,15 @@ def load(path):
     return doc, {r["id"]: r for r in doc["claims"]}
 
 
-def compare(a_path, b_path, names=("A", "B")):
+def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
     """(markdown lines, ids whose verdicts differ, ids in only one file)"""
     (da, a), (db, b) = load(a_path), load(b_path)
     only = sorted(set(a) ^ set(b))
     both = [i for i in a if i in b]
+    left_out = []
+    if computable_in_both:
+        left_out = [i for i in both if NOT_COMPUTABLE in (a[i]["verdict"], b[i]["verdict"])]
+        both = [i for i in both if i not in left_out]
     differ = [i for i in both if a[i]["verdict"] != b[i]["verdict"]]
     na, nb = names
     lines = [f"# Verdicts of two runs: {na} and {nb}", ""]
@@ -36,7 +43,8 @@ def compare(a_path, b_path, names=("A", "B")):
                      f"{claims_line(claim_summary(rs))}")
     lines += ["", f"**{len(both) - len(differ)} of {len(both)} verdicts the same**"
               + (f"; differ: {', '.join(differ)}" if differ else "") + "."
-              + (f" In one file only: {', '.join(only)}." if only else ""), ""]
+              + (f" In one file only: {', '.join(only)}." if only else "")
+              + (f" Left out, NOT COMPUTABLE in one or both: {len(left_out)}." if computable_in_both else ""), ""]
     lines += [f"| id | claim | {na}: verdict (seeds) | {na}: ours ± error | {nb}: verdict (seeds) | {nb}: ours ± error | same |",
               "|---|---|---|---|---|---|---|"]
     for i in both:
@@ -61,9 +69,11 @@ def main(argv=None) -> int:
     p.add_argument("b")
     p.add_argument("--names", default="A,B", help="labels of the two runs, comma-separated")
     p.add_argument("--md", help="write the table here instead of stdout")
+    p.add_argument("--computable-in-both", action="store_true",
+                   help="compare only the checks computable in both (a run still under way)")
     args = p.parse_args(argv)
     names = tuple(args.names.split(",", 1)) if "," in args.names else (args.names, "B")
-    lines, differ, only = compare(args.a, args.b, names)
+    lines, differ, only = compare(args.a, args.b, names, args.computable_in_both)
     text = "\n".join(lines) + "\n"
     if args.md:
         with open(args.md, "w", encoding="utf-8") as f:

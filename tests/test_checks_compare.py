@@ -78,3 +78,15 @@ def test_different_check_sets_exit_2(tmp_path):
     assert compare.main([str(a), str(b)]) == 2
     with pytest.raises(SystemExit):
         compare.main([str(a)])
+
+
+def test_a_run_under_way_is_compared_on_what_it_computed(tmp_path, capsys):
+    a = write(tmp_path / "a.json", RECORDS)
+    partial = [dict(r, verdict="NOT COMPUTABLE") if r["claim"] in (2, 3) else r for r in RECORDS]
+    b = write(tmp_path / "b.json", partial)
+    assert compare.main([str(a), str(b)]) == 1                       # whole: they differ
+    capsys.readouterr()
+    assert compare.main([str(a), str(b), "--computable-in-both"]) == 0
+    out = capsys.readouterr().out
+    assert "**5 of 5 verdicts the same**" in out and "Left out, NOT COMPUTABLE in one or both: 5." in out
+    assert "| b2 |" not in out
