@@ -55,8 +55,12 @@ def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
             "yes" if ra["verdict"] == rb["verdict"] else "**no**")) + " |")
     ca = {c["claim"]: c for c in claim_summary(list(a.values()))}
     cb = {c["claim"]: c for c in claim_summary(list(b.values()))}
+    claims = sorted(set(ca) | set(cb))
+    if computable_in_both:  # a claim is compared only when all its checks are
+        partial = {r["claim"] for i, r in a.items() if i in left_out}
+        claims = [n for n in claims if n not in partial]
     lines += ["", f"| claim | {na} | {nb} | same |", "|---|---|---|---|"]
-    for n in sorted(set(ca) | set(cb)):
+    for n in claims:
         sa, sb = (ca.get(n) or {}).get("status", "—"), (cb.get(n) or {}).get("status", "—")
         lines.append(f"| {n} | {sa} | {sb} | {'yes' if sa == sb else '**no**'} |")
     return lines, differ, only
