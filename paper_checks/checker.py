@@ -209,11 +209,9 @@ def evaluate(claim, res, defaults) -> Outcome:
         quantity = QUANTITIES[q["name"]]
         measured = quantity(tracked, **q.get("args", {}))
         counts = seed_counts(res, tracked.reads)
-        jk_note = ""
-        if not getattr(measured, "is_statistic", False):
-            se, jk_note = seed_jackknife(quantity, res, q.get("args", {}), tracked.reads, measured)
-            if se is not None:
-                measured = _with_errors(measured, se)
+        se, jk_note = seed_jackknife(quantity, res, q.get("args", {}), tracked.reads, measured)
+        if se is not None:
+            measured = _with_errors(measured, se)
         j = rel(measured, n_sigma=k, **params)
         needed = projected = None
         if j.verdict == INCONCLUSIVE and not getattr(measured, "resolution", False):

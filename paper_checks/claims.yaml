@@ -544,24 +544,24 @@ claims:
     claim: 15
     figure: Sec. IV
     paper: "After the first revolution … we did not recognize any systematic change in the averaged quantities."
-    quantity: {name: block_trend, args: {study: reference, r_range: [0.0, 4.0]}}
-    relation: {type: at_most, bound: 2.0}
-    tolerance_reason: "|t| of a linear trend of the shear-zone v_t over snapshot blocks: ≤ 2 is a drift the blocks' own scatter explains (95%)."
+    quantity: {name: block_drift, args: {study: reference, r_range: [0.0, 4.0]}}
+    relation: {type: close, value: 0.0, abs_tol: 0.1}
+    tolerance_reason: "The relative change of the shear-zone v_t over the blocks of revolutions 2–6, along its straight line, at most 10% from first block to last: the house's bound for 'unchanged' (alpha_shear_zone_unchanged reads 'does not influence' as a spread ≤ 10%). An equivalence test: the whole interval, seed spread included, must lie inside, so a noisy run cannot pass by its noise."
 
   - id: steady_reference_far_field
     claim: 15
     figure: Sec. IV
     paper: "After the first revolution … we did not recognize any systematic change in the averaged quantities."
-    quantity: {name: block_trend, args: {study: reference, r_range: [8.0, 18.0]}}
-    relation: {type: at_most, bound: 2.0}
+    quantity: {name: block_drift, args: {study: reference, r_range: [8.0, 18.0]}}
+    relation: {type: close, value: 0.0, abs_tol: 0.1}
     tolerance_reason: "As steady_reference_shear_zone, for the far field, where slow creep would show first."
 
   - id: steady_base_far_field
     claim: 15
     figure: Sec. IV
     paper: "After the first revolution … we did not recognize any systematic change in the averaged quantities."
-    quantity: {name: block_trend, args: {study: base, r_range: [8.0, 18.0]}}
-    relation: {type: at_most, bound: 2.0}
+    quantity: {name: block_drift, args: {study: base, r_range: [8.0, 18.0]}}
+    relation: {type: close, value: 0.0, abs_tol: 0.1}
     tolerance_reason: "As steady_reference_far_field, for the base run (μ_bottom = 0)."
     note: "An independent run of the base case elsewhere still drifted in the far field during revolution 2 (DIGEST §5.15)."
 

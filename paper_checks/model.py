@@ -25,9 +25,6 @@ class Scalar:
     # err is the half-width of a grid bracket (a resolution), not a standard error: more seeds
     # do not narrow it, and claims using it set their own n_sigma (1)
     resolution: bool = False
-    # the value is a test statistic (e.g. |t| of a trend) whose noise is its own distribution:
-    # no seed jackknife error is put on it
-    is_statistic: bool = False
 
 
 @dataclass

@@ -66,11 +66,15 @@ def test_phi_period_explains_little_without_layering(tmp_path):
     assert m.details["variance_explained"] < 0.9
 
 
-def test_block_trend_sees_a_drift(tmp_path):
+def test_block_drift_sees_a_drift(tmp_path):
     steady = Results(synthetic.paper_world(tmp_path / "a"))
     drifting = Results(synthetic.paper_world(tmp_path / "b", drift=0.05))
-    assert q("block_trend", steady, study="reference", r_range=[0, 4]).value <= 2
-    assert q("block_trend", drifting, study="reference", r_range=[0, 4]).value > 2
+    m = q("block_drift", steady, study="reference", r_range=[0, 4])
+    assert abs(m.value) + 2 * m.err < 0.1
+    m = q("block_drift", drifting, study="reference", r_range=[0, 4])
+    # 0.05 of v_t per block over 9 blocks, relative to the band's mean (which the drift raises)
+    assert m.value == pytest.approx(m.details["slope_per_block"] * 9 / m.details["band_mean"])
+    assert m.value > 0.1 + 2 * m.err
 
 
 def test_corotation_of_a_solid_block(world):

@@ -1,5 +1,13 @@
-"""Claim 15: a steady state after the first revolution, tested as the absence of a trend in
-v_t over the snapshot blocks (vt_block)."""
+"""Claim 15: a steady state after the first revolution, tested as a drift of v_t over the
+snapshot blocks (vt_block) small enough that it could not be recognised.
+
+"No systematic change recognised" is an equivalence statement, not the absence of a significant
+trend: a noisy run would pass a trend test by having wide errors. So the quantity is the size of
+the change, the relative change of the band-mean v_t from the first block to the last along the
+least-squares line, and its relation (claims.yaml) asks the whole interval to lie inside the
+house's bound for "unchanged". Its standard error is the line's (the blocks' scatter about it)
+and, through the checker's seed jackknife, the seed-to-seed spread of the change: a drift that
+one seed shows and another does not is not systematic."""
 from __future__ import annotations
 
 import numpy as np
@@ -8,11 +16,7 @@ from . import quantity
 from ..model import NotComputable, Scalar
 
 
-@quantity("block_trend")
-def block_trend(res, study, r_range, select=None):
-    """|t| of the least-squares slope of the band-mean v_t against block index.
-    The slope's error comes from the scatter of the blocks about the line, so |t| > 2 means a
-    drift the block-to-block noise cannot explain."""
+def _band_blocks(res, study, r_range, select):
     da = res.var(study, "vt_block", select)
     if set(da.dims) != {"block", "r"}:
         raise NotComputable(f"vt_block has dims {da.dims}, need (block, r)")
@@ -20,20 +24,33 @@ def block_trend(res, study, r_range, select=None):
     if band.sizes.get("r", 0) == 0:
         raise NotComputable(f"no profile positions in r ∈ {r_range}")
     y = np.asarray(band.mean("r", skipna=True).values, float)
-    y = y[np.isfinite(y)]
+    return y[np.isfinite(y)]
+
+
+def line(y):
+    """Least-squares slope k of y against block index, its standard error from the scatter about
+    the line, and the mean of y."""
     n = y.size
-    if n < 4:
-        raise NotComputable(f"{n} blocks: need at least 4 to tell a trend from noise")
     b = np.arange(n, dtype=float)
     k, c = np.polyfit(b, y, 1)
     resid = y - (k * b + c)
     s2 = float(np.sum(resid ** 2)) / (n - 2)
-    k_err = np.sqrt(s2 / np.sum((b - b.mean()) ** 2))
-    mean = float(np.mean(y))
-    drift = float(k * (n - 1) / mean) if mean else float("nan")
-    if k_err == 0:
-        t = 0.0 if k == 0 else float("inf")
-    else:
-        t = abs(k) / k_err
-    return Scalar(float(t), 0.0, {"slope_per_block": float(k), "relative_drift_over_run": drift,
-                                  "blocks": n}, is_statistic=True)
+    k_err = float(np.sqrt(s2 / np.sum((b - b.mean()) ** 2)))
+    return float(k), k_err, float(np.mean(y))
+
+
+@quantity("block_drift")
+def block_drift(res, study, r_range, select=None):
+    """(v_last − v_first) / mean v of the band-mean v_t along its straight line over the blocks."""
+    y = _band_blocks(res, study, r_range, select)
+    n = y.size
+    if n < 4:
+        raise NotComputable(f"{n} blocks: need at least 4 to tell a drift from noise")
+    k, k_err, mean = line(y)
+    if mean == 0:
+        raise NotComputable("the band-mean v_t is zero: a relative change is undefined")
+    span = (n - 1) / abs(mean)
+    t = abs(k) / k_err if k_err else (0.0 if k == 0 else float("inf"))
+    return Scalar(k * span, k_err * span,
+                  {"slope_per_block": k, "band_mean": mean, "blocks": n,
+                   "block_means": [float(v) for v in y], "t_of_trend": float(t)})
