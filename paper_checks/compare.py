@@ -15,7 +15,7 @@ import argparse
 import json
 import sys
 
-from .model import NOT_COMPUTABLE
+from .model import FAIL, INCONCLUSIVE, NOT_COMPUTABLE, PASS
 from .report import _cell, claim_summary, claims_line, seeds_cell, summary, summary_line
 
 
@@ -23,6 +23,19 @@ def load(path):
     with open(path, encoding="utf-8") as f:
         doc = json.load(f)
     return doc, {r["id"]: r for r in doc["claims"]}
+
+
+def kind_of_difference(va, vb):
+    """'' when the verdicts agree; 'contradict' when one run PASSes what the other FAILs (a
+    verdict that is not a result); 'undecided in one' when one is INCONCLUSIVE and the other
+    decided (no contradiction, but not yet the same result); 'computable in one' otherwise."""
+    if va == vb:
+        return ""
+    if {va, vb} == {PASS, FAIL}:
+        return "contradict"
+    if INCONCLUSIVE in (va, vb) and NOT_COMPUTABLE not in (va, vb):
+        return "undecided in one"
+    return "computable in one"
 
 
 def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
@@ -35,6 +48,8 @@ def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
         left_out = [i for i in both if NOT_COMPUTABLE in (a[i]["verdict"], b[i]["verdict"])]
         both = [i for i in both if i not in left_out]
     differ = [i for i in both if a[i]["verdict"] != b[i]["verdict"]]
+    kinds = {i: kind_of_difference(a[i]["verdict"], b[i]["verdict"]) for i in differ}
+    contradict = [i for i in differ if kinds[i] == "contradict"]
     na, nb = names
     lines = [f"# Verdicts of two runs: {na} and {nb}", ""]
     for n, d, recs, path in ((na, da, a, a_path), (nb, db, b, b_path)):
@@ -42,7 +57,8 @@ def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
         lines.append(f"- **{n}** (`{path}`, source `{d.get('source', 'unknown')}`): {summary_line(summary(rs))} "
                      f"{claims_line(claim_summary(rs))}")
     lines += ["", f"**{len(both) - len(differ)} of {len(both)} verdicts the same**"
-              + (f"; differ: {', '.join(differ)}" if differ else "") + "."
+              + (f"; differ: {', '.join(f'{i} ({kinds[i]})' for i in differ)}" if differ else "") + "."
+              + f" **{len(contradict)} contradict** (PASS in one, FAIL in the other)."
               + (f" In one file only: {', '.join(only)}." if only else "")
               + (f" Left out, NOT COMPUTABLE in one or both: {len(left_out)}." if computable_in_both else ""), ""]
     lines += [f"| id | claim | {na}: verdict (seeds) | {na}: ours ± error | {nb}: verdict (seeds) | {nb}: ours ± error | same |",
@@ -52,7 +68,7 @@ def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
         lines.append("| " + " | ".join(_cell(v) for v in (
             i, ra["claim"], f"**{ra['verdict']}** ({seeds_cell(ra)})", ra["ours"] or "—",
             f"**{rb['verdict']}** ({seeds_cell(rb)})", rb["ours"] or "—",
-            "yes" if ra["verdict"] == rb["verdict"] else "**no**")) + " |")
+            "yes" if ra["verdict"] == rb["verdict"] else f"**no**: {kinds[i]}")) + " |")
     ca = {c["claim"]: c for c in claim_summary(list(a.values()))}
     cb = {c["claim"]: c for c in claim_summary(list(b.values()))}
     claims = sorted(set(ca) | set(cb))
@@ -64,6 +80,12 @@ def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
         sa, sb = (ca.get(n) or {}).get("status", "—"), (cb.get(n) or {}).get("status", "—")
         lines.append(f"| {n} | {sa} | {sb} | {'yes' if sa == sb else '**no**'} |")
     return lines, differ, only
+
+
+def contradictions(a_path, b_path):
+    """The checks one file PASSes and the other FAILs."""
+    (_, a), (_, b) = load(a_path), load(b_path)
+    return [i for i in a if i in b and kind_of_difference(a[i]["verdict"], b[i]["verdict"]) == "contradict"]
 
 
 def main(argv=None) -> int:
@@ -84,7 +106,8 @@ def main(argv=None) -> int:
             f.write(text)
     else:
         sys.stdout.write(text)
-    print(f"paper_checks.compare: {len(differ)} verdicts differ" + (f", {len(only)} checks in one file only" if only else ""),
+    print(f"paper_checks.compare: {len(differ)} verdicts differ, {len(contradictions(args.a, args.b))} "
+          "of them PASS against FAIL" + (f", {len(only)} checks in one file only" if only else ""),
           file=sys.stderr)
     return 2 if only else (1 if differ else 0)
 

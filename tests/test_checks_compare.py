@@ -66,8 +66,8 @@ def test_a_flipped_verdict_exits_1_and_is_named(tmp_path, capsys):
     b = write(tmp_path / "b.json", flipped)
     assert compare.main([str(a), str(b), "--names", "s0,s100"]) == 1
     out = capsys.readouterr().out
-    assert "differ: b2" in out
-    assert "| b2 | 2 | **FAIL** (4) | 1.0 | **PASS** (4) | 1.0 | **no** |" in out
+    assert "differ: b2 (contradict)" in out and "**1 contradict**" in out
+    assert "| b2 | 2 | **FAIL** (4) | 1.0 | **PASS** (4) | 1.0 | **no**: contradict |" in out
     assert "| 2 | not reproduced | reproduced | **no** |" in out      # the claim flips with it
     assert "s0" in out and "s100" in out
 
@@ -90,3 +90,17 @@ def test_a_run_under_way_is_compared_on_what_it_computed(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "**5 of 5 verdicts the same**" in out and "Left out, NOT COMPUTABLE in one or both: 5." in out
     assert "| b2 |" not in out
+
+
+def test_an_undecided_verdict_is_told_from_a_contradiction(tmp_path, capsys):
+    a = write(tmp_path / "a.json", RECORDS)
+    undecided = [dict(r, verdict="INCONCLUSIVE") if r["id"] == "b2" else r for r in RECORDS]
+    b = write(tmp_path / "b.json", undecided)
+    assert compare.main([str(a), str(b)]) == 1                       # still a difference
+    out = capsys.readouterr()
+    assert "differ: b2 (undecided in one)" in out.out and "**0 contradict**" in out.out
+    assert "1 verdicts differ, 0 of them PASS against FAIL" in out.err
+    assert compare.contradictions(a, b) == []
+    assert [compare.kind_of_difference(*p) for p in (("PASS", "PASS"), ("FAIL", "PASS"),
+            ("INCONCLUSIVE", "FAIL"), ("NOT COMPUTABLE", "PASS"))] == [
+        "", "contradict", "undecided in one", "computable in one"]
