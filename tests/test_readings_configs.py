@@ -49,3 +49,16 @@ def test_reduce_readings_leave_the_runs_alone():
         if set(overlay) == {"reduce"}:
             plan, _ = kernel_runs(overlay)
             assert sorted(plan.runs) == sorted(paper.runs), path.name
+
+
+def test_steady_long_adds_one_long_study_and_moves_no_other_run():
+    paper, _ = kernel_runs({})
+    plan, _ = kernel_runs(load_yaml(str(ROOT / "config" / "readings" / "steady_long.yaml")))
+    (point,) = plan.studies["steady_long"].points
+    assert len(point.run_ids) == 2
+    for rid in point.run_ids:
+        cfg = plan.runs[rid]
+        assert cfg["protocol"]["shear_revolutions"] == 12 and cfg["output"]["contacts"] is False
+        assert cfg["bottom_friction"]["mu"] == 2.0e-5
+    new = set(plan.runs) - set(paper.runs)
+    assert new == set(point.run_ids)

@@ -1,0 +1,76 @@
+"""v_t of a band, block by block (one block per revolution in a long run), seed by seed: does a
+slowing end? For config/readings/steady_long.yaml (claim 15, docs/fails.md):
+
+  python3 -m shearcell_analysis.revolutions results/studies/steady_long.nc [--band 0 4] [--band 8 18]
+
+Prints, for each band, the band mean of v_t per block for every seed and their mean, and the
+relative change along a straight line (the quantity of the steady_* checks, paper_checks
+block_drift) over the first and the second half of the blocks, each with the seeds' standard
+error: a transient that ends has a large first and a small second.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+
+from .contract import open_dataset
+
+
+def band_blocks(ds, lo, hi):
+    """(seeds, blocks) band means of vt_block over r in [lo, hi]."""
+    da = ds["vt_block_by_seed"] if "vt_block_by_seed" in ds else ds["vt_block"].expand_dims("seed")
+    band = da.where((da["r"] >= lo) & (da["r"] <= hi), drop=True)
+    return np.asarray(band.mean("r", skipna=True).transpose("seed", "block").values, float)
+
+
+def drift(y):
+    """Relative change from the first block to the last along the least-squares line."""
+    b = np.arange(y.size, dtype=float)
+    k, _ = np.polyfit(b, y, 1)
+    return k * (y.size - 1) / abs(np.mean(y))
+
+
+def drift_over_seeds(blocks):
+    """Mean over seeds of each seed's drift, and its standard error (None for one seed)."""
+    d = np.array([drift(row) for row in blocks])
+    se = float(np.std(d, ddof=1) / np.sqrt(d.size)) if d.size > 1 else None
+    return float(d.mean()), se
+
+
+def report(ds, bands):
+    lines = []
+    t0 = ds["block_start_by_seed"].values[0] if "block_start_by_seed" in ds else None
+    for lo, hi in bands:
+        blocks = band_blocks(ds, lo, hi)
+        n = blocks.shape[1]
+        lines.append(f"band r in [{lo:g}, {hi:g}] d_small, {blocks.shape[0]} seeds, {n} blocks")
+        if t0 is not None:
+            lines.append("  block start (s): " + " ".join(f"{t:.0f}" for t in np.atleast_1d(t0)))
+        for k, row in enumerate(blocks):
+            lines.append(f"  seed {k}: " + " ".join(f"{v:.4g}" for v in row))
+        lines.append("  mean  : " + " ".join(f"{v:.4g}" for v in blocks.mean(0)))
+        half = n // 2
+        for name, part in (("first half", blocks[:, :n - half]), ("second half", blocks[:, n - half:])):
+            if part.shape[1] < 3:
+                continue
+            m, se = drift_over_seeds(part)
+            lines.append(f"  drift over the {name} ({part.shape[1]} blocks): {m:+.3f}"
+                         + (f" ± {se:.3f}" if se is not None else " (one seed: no error)"))
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python3 -m shearcell_analysis.revolutions", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("study", help="a single-run study file (results/studies/<name>.nc)")
+    ap.add_argument("--band", nargs=2, type=float, action="append", metavar=("LO", "HI"),
+                    help="r range in small-disk diameters (default: 0 4 and 8 18)")
+    a = ap.parse_args(argv)
+    print(report(open_dataset(a.study), a.band or [(0.0, 4.0), (8.0, 18.0)]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
