@@ -6,12 +6,17 @@ slowing end? For config/readings/steady_long.yaml (claim 15, docs/fails.md):
 Prints, for each band, the band mean of v_t per block for every seed and their mean, and the
 relative change along a straight line (the quantity of the steady_* checks, paper_checks
 block_drift) over the first and the second half of the blocks, each with the seeds' standard
-error: a transient that ends has a large first and a small second.
+error: a transient that ends has a large first and a small second. --observables adds, per
+revolution of shear and per seed, the mean torque on the inner ring and the number of contacts,
+from the study's reduced runs (results/reduced/<run id>.nc beside results/studies/): the load
+the packing carries, which slows with it when the slowing is a relaxation of the packing.
 """
 from __future__ import annotations
 
 import argparse
+import json
 import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -61,14 +66,50 @@ def report(ds, bands):
     return "\n".join(lines)
 
 
+OBSERVABLES = (("obs_torque_inner_ring", "torque on the inner ring (N m)"),
+               ("obs_n_contacts", "contacts"))
+
+
+def per_revolution(run, period):
+    """Mean of each observable over each whole revolution of shear (time 0 = shear start)."""
+    t = np.asarray(run["obs_time"].values, float)
+    # the last observation falls up to one interval short of the end of shear
+    n = int(np.floor((t.max() + np.median(np.diff(t))) / period + 1e-9))
+    out = {}
+    for name, _ in OBSERVABLES:
+        y = np.asarray(run[name].values, float)
+        out[name] = [float(np.mean(y[(t >= k * period) & (t < (k + 1) * period)])) for k in range(n)]
+    return out
+
+
+def observables_report(study_path, ds):
+    ids = [rid for point in json.loads(ds.attrs["run_ids"]) for rid in (point if isinstance(point, list) else [point])]
+    reduced = Path(study_path).resolve().parent.parent / "reduced"
+    omega = abs(float(json.loads(ds.attrs["config"] if "config" in ds.attrs else
+                                 open_dataset(reduced / f"{ids[0]}.nc").attrs["config"])["walls"]["inner"]["omega"]))
+    period = 2 * np.pi / omega
+    lines = [f"per revolution of shear ({period:.1f} s), from {reduced}"]
+    for name, label in OBSERVABLES:
+        lines.append(f"  {label}:")
+        for rid in ids:
+            row = per_revolution(open_dataset(reduced / f"{rid}.nc"), period)[name]
+            lines.append(f"    {rid}: " + " ".join(f"{v:.3g}" for v in row))
+    return "\n".join(lines)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(prog="python3 -m shearcell_analysis.revolutions", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("study", help="a single-run study file (results/studies/<name>.nc)")
     ap.add_argument("--band", nargs=2, type=float, action="append", metavar=("LO", "HI"),
                     help="r range in small-disk diameters (default: 0 4 and 8 18)")
+    ap.add_argument("--observables", action="store_true",
+                    help="also the torque on the wheel and the contacts per revolution, per seed")
     a = ap.parse_args(argv)
-    print(report(open_dataset(a.study), a.band or [(0.0, 4.0), (8.0, 18.0)]))
+    ds = open_dataset(a.study)
+    print(report(ds, a.band or [(0.0, 4.0), (8.0, 18.0)]))
+    if a.observables:
+        print(observables_report(a.study, ds))
     return 0
 
 

@@ -30,3 +30,14 @@ def test_a_relaxation_that_ends_drifts_in_the_first_half_only():
     assert first < -0.3 and abs(second) < 0.05
     m, se = revolutions.drift_over_seeds(np.asarray(seeds)[:, 6:])
     assert se is not None and se > 0 and m == pytest.approx(second, abs=1e-3)
+
+
+def test_observables_are_averaged_per_whole_revolution():
+    period = 10.0
+    t = np.arange(-2.0, 30.0 - 0.05, 0.1)
+    run = xr.Dataset({"obs_time": ("obs", t),
+                      "obs_torque_inner_ring": ("obs", np.floor(t / period)),
+                      "obs_n_contacts": ("obs", np.full(t.size, 7.0))})
+    out = revolutions.per_revolution(run, period)
+    assert out["obs_torque_inner_ring"] == pytest.approx([0.0, 1.0, 2.0])   # three whole revolutions
+    assert out["obs_n_contacts"] == pytest.approx([7.0] * 3)
