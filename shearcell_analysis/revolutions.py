@@ -30,11 +30,22 @@ def band_blocks(ds, lo, hi):
     return np.asarray(band.mean("r", skipna=True).transpose("seed", "block").values, float)
 
 
+def line(y):
+    """Least-squares slope k of y against block index, its standard error from the scatter about
+    the line, and the mean of y (also the steady_* checks' line, paper_checks block_drift)."""
+    n = y.size
+    b = np.arange(n, dtype=float)
+    k, c = np.polyfit(b, y, 1)
+    resid = y - (k * b + c)
+    s2 = float(np.sum(resid ** 2)) / (n - 2)
+    k_err = float(np.sqrt(s2 / np.sum((b - b.mean()) ** 2)))
+    return float(k), k_err, float(np.mean(y))
+
+
 def drift(y):
     """Relative change from the first block to the last along the least-squares line."""
-    b = np.arange(y.size, dtype=float)
-    k, _ = np.polyfit(b, y, 1)
-    return k * (y.size - 1) / abs(np.mean(y))
+    k, _, mean = line(y)
+    return k * (y.size - 1) / abs(mean)
 
 
 def drift_over_seeds(blocks):

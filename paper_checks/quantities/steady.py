@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from shearcell_analysis.revolutions import line
+
 from . import quantity
 from ..model import NotComputable, Scalar
 
@@ -25,18 +27,6 @@ def _band_blocks(res, study, r_range, select):
         raise NotComputable(f"no profile positions in r ∈ {r_range}")
     y = np.asarray(band.mean("r", skipna=True).values, float)
     return y[np.isfinite(y)]
-
-
-def line(y):
-    """Least-squares slope k of y against block index, its standard error from the scatter about
-    the line, and the mean of y."""
-    n = y.size
-    b = np.arange(n, dtype=float)
-    k, c = np.polyfit(b, y, 1)
-    resid = y - (k * b + c)
-    s2 = float(np.sum(resid ** 2)) / (n - 2)
-    k_err = float(np.sqrt(s2 / np.sum((b - b.mean()) ** 2)))
-    return float(k), k_err, float(np.mean(y))
 
 
 @quantity("block_drift")
