@@ -54,6 +54,13 @@ add_library(shearcell_core STATIC
 add_dependencies(shearcell_core git_revision)
 target_include_directories(shearcell_core PUBLIC kernel/src ${HDF5_INCLUDE_DIRS})
 target_link_libraries(shearcell_core PUBLIC ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json)
+# numerics.threads (kernel/src/numerics/chunks.hpp). Without OpenMP the chunks run in turn
+# on one thread and give the same bits, so the sanitizer and fuzzing builds leave it out.
+option(SHEARCELL_OPENMP "Threads within one run (numerics.threads) through OpenMP" ON)
+if(SHEARCELL_OPENMP AND NOT SHEARCELL_SANITIZE AND NOT SHEARCELL_FUZZ)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  target_link_libraries(shearcell_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
 
 add_executable(shearcell kernel/src/run/main.cpp)
 target_link_libraries(shearcell PRIVATE shearcell_core)

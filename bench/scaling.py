@@ -9,10 +9,13 @@ particle-step):
 
   one core     each N alone, pinned to --cpu;
   two cores    two runs of the same cell side by side, pinned to cores 0 and 1 (what the
-               workflow does with `--cores 2`), against one alone on the same machine.
+               workflow does with `--cores 2`), against one alone on the same machine;
+               and (--two-threads) one run on two threads (numerics.threads = 2, wall time)
+               against the same run on one, alternating.
 
   /usr/bin/python3 bench/scaling.py [--sizes 3000,30000,300000,1000000] [--repeat 3]
-                                    [--side-by-side 3000,30000] [--json out.json]
+                                    [--side-by-side 3000,30000] [--two-threads 3000,30000]
+                                    [--json out.json]
 
 Large cells: the preparation of 10^6 disks is ~20 CPU-min, and a fast compression leaves the
 packing agitated (its lists rebuilt 50x as often as the reference's), so prepare them once as
@@ -117,10 +120,25 @@ def side_by_side(cfg_path, steps, repeat, warm):
     return out
 
 
+def two_threads(cfg_path, steps, repeat, warm):
+    """The cell on one core and on two threads in one run, alternating, on cores 0 and 1: ns per
+    particle-step of each (thread CPU time on one thread; wall time on two, the time a run takes)."""
+    cmd = ["taskset", "-c", "0,1", str(KERNEL), "bench", *source_args(cfg_path), "--case", "sheared,two-threads",
+           "--warm", str(warm), "--steps", str(steps), "--repeat", str(repeat)]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"scaling: {' '.join(cmd)} failed:\n{r.stderr[-3000:]}")
+    rounds = {}
+    for case, ns in re.findall(r"bench: (\S+)\s+round \d+: [0-9.]+ s cpu, [0-9.]+ s wall, ([0-9.]+) ns", r.stderr):
+        rounds.setdefault(case, []).append(float(ns))
+    return {"one_thread_ns": rounds["sheared"], "two_threads_ns": rounds["two-threads"]}
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--sizes", default="3000,30000,300000,1000000")
     p.add_argument("--side-by-side", default="3000,30000", help="sizes also run two at a time (cores 0 and 1)")
+    p.add_argument("--two-threads", default="", help="sizes also run on two threads in one run (numerics.threads)")
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--cpu", type=int, default=1)
     p.add_argument("--compress", type=float, default=2.0, help="seconds of compression")
@@ -139,6 +157,7 @@ def main():
     results = {"cpu": cpu_model, "sizes": [], "states": a.states, "mu_bottom": a.mu_bottom,
                "protocol": {"compress": a.compress, "relax": a.relax, "warm": a.warm}}
     pairs = {int(x) for x in a.side_by_side.split(",") if x}
+    threaded = {int(x) for x in a.two_threads.split(",") if x}
     sizes = [int(x) for x in a.sizes.split(",")]
     if a.prepare:
         Path(a.prepare).mkdir(parents=True, exist_ok=True)
@@ -163,6 +182,15 @@ def main():
             both = side_by_side(cfg, steps, a.repeat, a.warm)
             r["side_by_side_ns"] = both
             line += f"; two side by side: {both[0]:.2f} and {both[1]:.2f} ns"
+        if n in threaded:
+            t = two_threads(cfg, steps, a.repeat, a.warm)
+            r.update(t)
+            one, two = min(t["one_thread_ns"]), min(t["two_threads_ns"])
+            line += f"; two threads in one run: {two:.2f} ns wall against {one:.2f} on one ({one / two:.2f}x)"
+            if n in pairs:
+                both = r["side_by_side_ns"]
+                line += (f"; two cores' throughput against one core: side by side "
+                         f"{r['ns_min'] * (1 / both[0] + 1 / both[1]):.2f}x, threads {one / two:.2f}x")
         results["sizes"].append(r)
         print(line + f"; load {r['load']:.2f}", flush=True)
     if a.json:

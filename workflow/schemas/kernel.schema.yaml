@@ -121,6 +121,7 @@ properties:
       skin: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "Verlet-table skin: the table is rebuilt when a particle has moved more than skin/2", x-unit: "m", default: null, x-default: "0.1 species[0].diameter"}
       near_skin: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "the force pass evaluates the table entries within this gap, refreshed when a disk moved half of it; at most skin (equal: no near list)", x-unit: "m", default: null, x-default: "numerics.skin / 40"}
       max_overlap_fraction: {type: "number", exclusiveMinimum: 0.0, maximum: 1.0, description: "a run stops (exit 3) when an overlap exceeds this fraction of the smallest radius", default: 0.5}
+      threads: {type: "integer", minimum: 1, maximum: 64, description: "threads of this one run (OpenMP): the disk-disk force pass is cut into this many chunks with a force sum each, and the force sums and the Verlet/Euler step are split by disk. The chunks fix the order of the sums, so results are the same bits for a given value on any machine (built with or without OpenMP) but not between values; 1 gives the one-thread bits. Two runs side by side use two cores better than one run on two threads at the paper's size (docs/speed.md, \"Two cores\")", default: 1}
   output:
     type: "object"
     additionalProperties: false

@@ -236,6 +236,12 @@ std::vector<Key> make_table() {
                "it; at most skin (equal: no near list)"),
       number("numerics.max_overlap_fraction", FIELD(c.max_overlap_fraction)).def(0.5).gt(0).le(1)
           .doc("a run stops (exit 3) when an overlap exceeds this fraction of the smallest radius"),
+      integer("numerics.threads", FIELD(c.threads)).def(1).ge(1).le(64)
+          .doc("threads of this one run (OpenMP): the disk-disk force pass is cut into this many chunks with a "
+               "force sum each, and the force sums and the Verlet/Euler step are split by disk. The chunks fix the "
+               "order of the sums, so results are the same bits for a given value on any machine (built with or "
+               "without OpenMP) but not between values; 1 gives the one-thread bits. Two runs side by side use two "
+               "cores better than one run on two threads at the paper's size (docs/speed.md, \"Two cores\")"),
 
       object("output", "what the run writes"),
       object("output.snapshots", "snapshot schedule, times after the start of shear"),

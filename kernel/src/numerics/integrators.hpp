@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "model/state.hpp"
+#include "numerics/chunks.hpp"
 #include "numerics/neighbor.hpp"
 #include "numerics/pair_pass.hpp"
 #include "numerics/type_list.hpp"
@@ -84,8 +85,31 @@ class VerletIntegrator final : public Integrator {
     return w.d.w[i] + 0.5 * w.dt * w.d.tq[i] * w.d.inv_inertia[i];
   }
   // Kick, drift and prediction in one pass, which also writes the packed copy the next
-  // force pass reads (pair_pass.hpp), so that pass need not read the arrays again.
+  // force pass reads (pair_pass.hpp), so that pass need not read the arrays again; split by
+  // disk over the chunks' threads (numerics/chunks.hpp), the same bits for any count.
   void advance(Motion w) override {
+    const int C = w.pairs.chunks;
+    double vmax2[kMaxChunks] = {};
+    for_chunks(C, [&](int c) { vmax2[c] = advance_range(w, chunk_begin(w.d.n, C, c), chunk_begin(w.d.n, C, c + 1)); });
+    double m = vmax2[0];
+    for (int c = 1; c < C; ++c) m = vmax(m, vmax2[c]);
+    w.pairs.disk_valid = true;
+    w.search.add_disk_motion(std::sqrt(m) * w.dt);
+  }
+  void kick(Motion w, double frac) {
+    Disks& d = w.d;
+    for (std::size_t i = 0; i < d.n; ++i) {
+      d.vx[i] += frac * w.dt * d.fx[i] * d.inv_mass[i];
+      d.vy[i] += frac * w.dt * d.fy[i] * d.inv_mass[i];
+      d.w[i] += frac * w.dt * d.tq[i] * d.inv_inertia[i];
+    }
+  }
+  std::vector<double> state() const override { return {}; }
+  void restore(const std::vector<double>&) override {}
+
+ private:
+  // The disks [i0, n), i0 a multiple of four; returns the largest |v|^2 among them.
+  double advance_range(Motion w, std::size_t i0, std::size_t n) const {
     Disks& d = w.d;
     const double dt = w.dt, hdt = 0.5 * dt;
     double* __restrict x = d.x.data();
@@ -104,10 +128,10 @@ class VerletIntegrator final : public Integrator {
     const double* __restrict rad = d.radius.data();
     PackedDisk* __restrict P = w.pairs.disk.data();
     double vmax2 = 0;
-    std::size_t i = 0;
+    std::size_t i = i0;
 #if defined(SHEARCELL_SIMD4)
     V4 vm(0.0);
-    for (; i + 4 <= d.n; i += 4) {
+    for (; i + 4 <= n; i += 4) {
       const V4 ax = V4(_mm256_loadu_pd(fx + i)) * V4(_mm256_loadu_pd(im + i));
       const V4 ay = V4(_mm256_loadu_pd(fy + i)) * V4(_mm256_loadu_pd(im + i));
       const V4 aw = V4(_mm256_loadu_pd(tq + i)) * V4(_mm256_loadu_pd(ii + i));
@@ -133,7 +157,7 @@ class VerletIntegrator final : public Integrator {
     }
     vmax2 = hmax(vm);
 #endif
-    for (; i < d.n; ++i) {
+    for (; i < n; ++i) {
       const double ax = fx[i] * im[i], ay = fy[i] * im[i], aw = tq[i] * ii[i];
       const double ux = vx[i] + dt * ax, uy = vy[i] + dt * ay, uw = om[i] + dt * aw;
       vx[i] = ux;
@@ -147,21 +171,8 @@ class VerletIntegrator final : public Integrator {
       vmax2 = vmax(vmax2, ux * ux + uy * uy);
       P[i] = {x[i], y[i], px[i], py[i], pw[i] * rad[i], rad[i], 0.0, 0.0};
     }
-    w.pairs.disk_valid = true;
-    w.search.add_disk_motion(std::sqrt(vmax2) * dt);
+    return vmax2;
   }
-  void kick(Motion w, double frac) {
-    Disks& d = w.d;
-    for (std::size_t i = 0; i < d.n; ++i) {
-      d.vx[i] += frac * w.dt * d.fx[i] * d.inv_mass[i];
-      d.vy[i] += frac * w.dt * d.fy[i] * d.inv_mass[i];
-      d.w[i] += frac * w.dt * d.tq[i] * d.inv_inertia[i];
-    }
-  }
-  std::vector<double> state() const override { return {}; }
-  void restore(const std::vector<double>&) override {}
-
- private:
   bool predict_;
 };
 

@@ -55,19 +55,25 @@ inline void store_packed4(PackedDisk* P, __m256d X, __m256d Y, __m256d U, __m256
 }
 #endif
 
-// The packed copy of the disks and the force sums. Invariants between force passes:
-// `force` is all zero (the pass that reads it zeroes it), and `disk_valid` says whether
-// `disk` matches the disks' current state (set by an integrator that packs as it moves the
-// disks, cleared by the force pass, so any other writer of the state forces a pack).
+// The packed copy of the disks and the force sums, one per chunk of the pass
+// (numerics/chunks.hpp). Invariants between force passes: every sum is all zero (the pass
+// that reads them zeroes them), and `disk_valid` says whether `disk` matches the disks'
+// current state (set by an integrator that packs as it moves the disks, cleared by the force
+// pass, so any other writer of the state forces a pack).
 struct PairScratch {
   std::vector<PackedDisk> disk;
-  std::vector<PackedForce> force;
+  std::vector<PackedForce> force;  // chunk 0's sums, which the wall contacts add to as well
+  std::vector<PackedForce> more;   // chunks 1 .. chunks - 1, n disks each
+  int chunks = 1;
   bool disk_valid = false;
-  void resize(std::size_t n) {
+  void resize(std::size_t n, int n_chunks = 1) {
+    chunks = n_chunks;
     disk.assign(n, PackedDisk{});
     force.assign(n, PackedForce{});
+    more.assign(n * static_cast<std::size_t>(n_chunks - 1), PackedForce{});
     disk_valid = false;
   }
+  PackedForce* sums(int c) { return c == 0 ? force.data() : more.data() + static_cast<std::size_t>(c - 1) * disk.size(); }
   // Copies the disks (with the velocities the forces see) into `disk`.
   void pack(const Disks& d) {
     const std::size_t n = d.n;

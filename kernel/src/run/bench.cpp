@@ -43,6 +43,13 @@ const std::vector<BenchCase>& bench_cases() {
     }
     add("springs", "tangential springs (Eq. 5-6, history per contact, alpha 0.5)",
         {{"contact", {{"tangential_law", "spring"}}}});
+    {
+      // Thread CPU time would add up both threads' time; what a second core buys is time.
+      BenchCase* b = add("two-threads", "the reference on two threads in one run (numerics.threads = 2), timed by "
+                                        "the wall clock: compare with the sheared case on a quiet machine",
+                         {{"numerics", {{"threads", 2}}}});
+      b->wall_time = true;
+    }
     add("coulomb", "Eq. 3 friction (no regularisation)", {{"contact", {{"tangential_law", "coulomb"}}}});
     add("frictionless", "no tangential force", {{"contact", {{"tangential_law", "none"}}}});
     add("clamp", "normal law 'clamp' (f_n >= 0) instead of 'paper'", {{"contact", {{"normal_law", "clamp"}}}});
@@ -263,7 +270,7 @@ std::vector<BenchRow> run_bench_cases(const std::vector<std::string>& names, con
       }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double cpu = thread_cpu_seconds() - c0;
-      const double ns = cpu * 1e9 / (double(steps) * double(w.d.n));
+      const double ns = (r.c->wall_time ? wall : cpu) * 1e9 / (double(steps) * double(w.d.n));
       rows[k].name = r.c->name;
       rows[k].what = r.c->what;
       rows[k].ns.push_back(ns);

@@ -29,6 +29,7 @@ struct BenchCase {
   bool smooth_walls = false; // the rings without bumps, at the bumps' tips
   long snapshot_every = 0;   // a recorded snapshot every this many steps (0: none)
   double steps_factor = 1;   // times the --steps of the run
+  bool wall_time = false;    // timed by the wall clock (a run on several threads), not thread CPU time
 };
 
 nlohmann::json bench_config();

@@ -6,8 +6,10 @@
 #pragma once
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "model/contact_law.hpp"
+#include "numerics/chunks.hpp"
 #include "numerics/pair_pass.hpp"
 #include "run/world.hpp"
 
@@ -82,11 +84,11 @@ inline V4 bottom_friction(V4 vx, V4 vy, const float* mug, const float* m_over_dt
 }
 #endif
 
-// Sums F into the arrays the integrators read (zeroing F), adding the bottom friction if BF.
+// Sums F into the arrays the integrators read (zeroing F), adding the bottom friction if BF,
+// for the disks [i0, n) with i0 a multiple of four.
 template <bool BF>
-inline void unpack_forces(World& w, PackedForce* __restrict F) {
+inline void unpack_forces(World& w, PackedForce* __restrict F, std::size_t i0, std::size_t n) {
   Disks& d = w.d;
-  const std::size_t n = d.n;
   double* __restrict fx = d.fx.data();
   double* __restrict fy = d.fy.data();
   double* __restrict tq = d.tq.data();
@@ -95,7 +97,7 @@ inline void unpack_forces(World& w, PackedForce* __restrict F) {
   const float vreg = static_cast<float>(w.cfg.v_reg);
   const float* __restrict mug = w.mu_g.data();
   const float* __restrict mdt = w.m_over_dt.data();
-  std::size_t i = 0;
+  std::size_t i = i0;
 #if defined(SHEARCELL_SIMD4)
   for (; i + 4 <= n; i += 4) {
     __m256d gx, gy, gt, pad;
@@ -129,6 +131,61 @@ inline void unpack_forces(World& w, PackedForce* __restrict F) {
   }
 }
 
+// Adds the sums of chunks 1 .. chunks - 1 into chunk 0's, disk by disk in chunk order,
+// zeroing them, for the disks [i0, i1).
+inline void merge_chunk_sums(PairScratch& s, std::size_t i0, std::size_t i1) {
+  PackedForce* __restrict F = s.sums(0);
+  for (int c = 1; c < s.chunks; ++c) {
+    PackedForce* __restrict G = s.sums(c);
+    for (std::size_t i = i0; i < i1; ++i) {
+      F[i].fx = F[i].fx + G[i].fx;
+      F[i].fy = F[i].fy + G[i].fy;
+      F[i].tq = F[i].tq + G[i].tq;
+      G[i] = {0.0, 0.0, 0.0, 0.0};
+    }
+  }
+}
+
+// The sums to the integrators' arrays: in one pass, or split by disk over the chunks' threads.
+template <bool BF>
+inline void unpack_all(World& w) {
+  PairScratch& s = w.pairs;
+  const std::size_t n = w.d.n;
+  if (s.chunks == 1) return unpack_forces<BF>(w, s.sums(0), 0, n);
+  for_chunks(s.chunks, [&](int c) {
+    const std::size_t i0 = chunk_begin(n, s.chunks, c), i1 = chunk_begin(n, s.chunks, c + 1);
+    merge_chunk_sums(s, i0, i1);
+    unpack_forces<BF>(w, s.sums(0), i0, i1);
+  });
+}
+
+// The disk-disk pass over the half table: one call, or one per chunk with a sum of its own
+// (numerics/chunks.hpp). A recording step runs the chunks in turn on this thread, so that
+// its contacts come in entry order and its forces have the same bits as an unrecorded step's.
+template <class L, class Rec>
+double pair_chunks(World& w, const ContactParams& p, double mu, double dt, Rec&& rec) {
+  constexpr bool kHist = L::has_history;
+  NeighborTable& t = w.table;
+  PairScratch& s = w.pairs;
+  const PackedDisk* P = s.disk.data();
+  const std::int32_t* row = t.pass_i.data();
+  const std::int32_t* nbr = t.pass_j.data();
+  double* hist = kHist ? t.pass_hist.data() : nullptr;
+  const std::size_t ne = t.pass_j.size();
+  const int C = s.chunks;
+  if (C == 1) return pair_pass<L>(p, mu, dt, P, s.sums(0), row, nbr, hist, ne, rec);
+  double maxd[kMaxChunks] = {};
+  auto chunk = [&](int c, auto&& r) {
+    const std::size_t k0 = chunk_begin(ne, C, c), k1 = chunk_begin(ne, C, c + 1);
+    maxd[c] = pair_pass<L>(p, mu, dt, P, s.sums(c), row + k0, nbr + k0, kHist ? hist + k0 : nullptr, k1 - k0, r);
+  };
+  if constexpr (std::is_same_v<std::decay_t<Rec>, NoRecord>) for_chunks(C, [&](int c) { chunk(c, NoRecord{}); });
+  else for (int c = 0; c < C; ++c) chunk(c, rec);
+  double m = maxd[0];
+  for (int c = 1; c < C; ++c) m = std::max(m, maxd[c]);
+  return m;
+}
+
 template <class L, bool REC>
 void compute_forces(World& w, Recorder* rec) {
   constexpr bool kHist = L::has_history;
@@ -145,18 +202,14 @@ void compute_forces(World& w, Recorder* rec) {
   const double* __restrict rad = d.radius.data();
   if (!w.pairs.disk_valid) w.pairs.pack(d);
   w.pairs.disk_valid = false;  // the disks move before the next pass
-  const PackedDisk* __restrict P = w.pairs.disk.data();
-  PackedForce* __restrict F = w.pairs.force.data();
-  const std::int32_t* row = t.pass_i.data();
-  const std::int32_t* nbr = t.pass_j.data();
-  const std::size_t ne = t.pass_j.size();
+  PackedForce* __restrict F = w.pairs.sums(0);
   double maxd;
   if constexpr (REC) {
-    maxd = pair_pass<L>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, [&](const PairRecord& c) {
+    maxd = pair_chunks<L>(w, p, mu, dt, [&](const PairRecord& c) {
       rec->add(c.i, c.j, kDisk, c.nx, c.ny, c.fn, c.ft, c.delta, L::Elastic::energy(p, c.delta));
     });
   } else {
-    maxd = pair_pass<L>(p, mu, dt, P, F, row, nbr, kHist ? t.pass_hist.data() : nullptr, ne, NoRecord{});
+    maxd = pair_chunks<L>(w, p, mu, dt, NoRecord{});
   }
   maxd = std::max(maxd, 0.0);
   // Disk-bump entries are few (~0.1 per disk) and mostly touching: a plain branchy loop.
@@ -186,8 +239,8 @@ void compute_forces(World& w, Recorder* rec) {
     wall_contacts<L, REC>(w, rec, F, w.outer, t.wout, t.wout_hist, kOuterWall);
   }
   // Back to the arrays the integrators read, adding the bottom friction on the way.
-  if (w.cfg.mu_bottom > 0) unpack_forces<true>(w, F);
-  else unpack_forces<false>(w, F);
+  if (w.cfg.mu_bottom > 0) unpack_all<true>(w);
+  else unpack_all<false>(w);
 }
 
 }  // namespace shearcell

@@ -43,7 +43,8 @@ foreign one; --resume-or-start resumes when the checkpoint is good and otherwise
 starts afresh. --stop-at T acts as an interruption at simulated time T (for tests).
 bench times --steps steps of each named case (--list names them; default: sheared) on
 one thread after preparing the reference cell (or from snapshot N of RUN.h5 with --state),
---repeat times round-robin, and prints ns per particle-step (thread CPU time).
+--repeat times round-robin, and prints ns per particle-step (thread CPU time; wall time for
+the two-threads case).
 export writes snapshot N of RUN.h5 (0-based, negative from the end; default -1, the last)
 as a LAMMPS data file (atom_style sphere, 2-D: disks, then the bumps of the inner and
 outer ring as atoms) and/or a LAMMPS text dump (--frame all: every snapshot); --forces

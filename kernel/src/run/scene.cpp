@@ -69,7 +69,7 @@ void finish_world(World& w, const Schedule& s) {
   }
   w.b.init(w.inner, w.outer);
   w.min_radius = *std::min_element(w.d.radius.begin(), w.d.radius.end());
-  w.pairs.resize(w.d.n);
+  w.pairs.resize(w.d.n, w.cfg.threads);
   w.mu_g.resize(w.d.n);
   w.m_over_dt.resize(w.d.n);
   for (std::size_t i = 0; i < w.d.n; ++i) {

@@ -1,0 +1,182 @@
+// numerics.threads: one run on several threads (numerics/chunks.hpp). The bits depend on the
+// number of chunks only, so a run on two threads is reproducible and resumable bit for bit,
+// and it differs from the one-thread run by rounding alone.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "helpers.hpp"
+#include "numerics/chunks.hpp"
+#include "run/simulation.hpp"
+#include "run/transplant.hpp"
+
+using namespace shearcell;
+using namespace shearcell::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The resume test's cell (160 disks, springs, so the history of each chunk's entries counts).
+nlohmann::json small_cell(int threads) {
+  return {{"species", {{{"count", 140}}, {{"count", 20}}}},
+          {"walls", {{"inner", {{"radius", 0.05}, {"omega", 0.5}}}, {"outer", {{"radius", 0.09}}}}},
+          {"contact", {{"tangential_law", "spring"}, {"alpha", 0.5}}},
+          {"bottom_friction", {{"mu", 2e-5}}},
+          {"numerics", {{"threads", threads}}},
+          {"protocol", {{"compression_rate", 0.02}, {"relax_time", 0.2}, {"shear_time", 1.0}}},
+          {"output", {{"snapshots", {{"start", 0.1}, {"interval", 0.1}, {"count", 8}}},
+                      {"contacts", true}, {"observables_interval", 0.05}, {"checkpoint_interval", 0.3},
+                      {"progress_interval", 1e6}}}};
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+struct TempDir {
+  fs::path p;
+  explicit TempDir(const char* name) : p(fs::temp_directory_path() / name) {
+    fs::remove_all(p);
+    fs::create_directories(p);
+  }
+  ~TempDir() { fs::remove_all(p); }
+  std::string operator/(const char* f) const { return (p / f).string(); }
+};
+
+}  // namespace
+
+TEST(Threads, ChunksCoverTheRangeAndStartAtMultiplesOfFour) {
+  for (std::size_t n : {0u, 1u, 3u, 4u, 5u, 17u, 1000u, 2911u})
+    for (int c : {1, 2, 3, 7, kMaxChunks}) {
+      EXPECT_EQ(chunk_begin(n, c, 0), 0u);
+      EXPECT_EQ(chunk_begin(n, c, c), n);
+      for (int k = 0; k < c; ++k) {
+        EXPECT_LE(chunk_begin(n, c, k), chunk_begin(n, c, k + 1)) << n << " " << c << " " << k;
+        EXPECT_EQ(chunk_begin(n, c, k) % 4, 0u) << n << " " << c << " " << k;
+      }
+    }
+  // Even: two chunks of a long table differ by less than a block of four.
+  const std::size_t mid = chunk_begin(1001, 2, 1);
+  EXPECT_LE(std::max(mid, 1001 - mid) - std::min(mid, 1001 - mid), 4u);
+}
+
+TEST(Threads, TwoThreadsWriteTheSameFileTwice) {
+  const TempDir dir("shearcell_threads_twice");
+  for (const char* f : {"a.h5", "b.h5"}) {
+    Simulation sim(parse_config(small_cell(2)));
+    ASSERT_EQ(sim.run({dir / f, false, -1, false}), kOk);
+  }
+  const std::string a = slurp(dir / "a.h5"), b = slurp(dir / "b.h5");
+  ASSERT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == b) << "two runs on two threads differ";
+}
+
+TEST(Threads, AnInterruptedTwoThreadRunResumesBitForBit) {
+  const TempDir dir("shearcell_threads_resume");
+  {
+    Simulation sim(parse_config(small_cell(2)));
+    ASSERT_EQ(sim.run({dir / "straight.h5", false, -1, false}), kOk);
+  }
+  {
+    Simulation sim(parse_config(small_cell(2)));
+    ASSERT_EQ(sim.run({dir / "resumed.h5", false, sim.schedule().shear_start + 0.45, false}), kInterrupted);
+  }
+  {
+    Simulation sim(parse_config(small_cell(2)));
+    ASSERT_EQ(sim.run({dir / "resumed.h5", true, -1, false}), kOk);
+  }
+  EXPECT_TRUE(slurp(dir / "straight.h5") == slurp(dir / "resumed.h5"));
+}
+
+// From the same state, the forces of one and two chunks agree to rounding: a chunk's sum left
+// out or counted twice would be off by a whole contact force. (No spring history here: a
+// transplanted state starts without it.)
+TEST(Threads, TwoThreadsGiveTheOneThreadForcesToRounding) {
+  auto cell = [](int threads) {
+    nlohmann::json j = small_cell(threads);
+    j["contact"] = {{"tangential_law", "regularized"}};
+    j["walls"]["outer"]["radius"] = 0.074;  // phi ~ 0.8: the resume cell itself is a loose gas
+    return parse_config(j);
+  };
+  Simulation src(cell(1));
+  src.init();
+  src.advance(std::lround((src.schedule().shear_start + 0.05) / src.world().dt));
+  const DiskState state = capture(src);
+  Simulation one(cell(1)), two(cell(2));
+  transplant(state, one, true);
+  transplant(state, two, true);
+  const Disks &a = one.world().d, &b = two.world().d;
+  double fmax = 0, diff = 0;
+  for (std::size_t i = 0; i < a.n; ++i) {
+    fmax = std::max(fmax, std::hypot(a.fx[i], a.fy[i]));
+    diff = std::max({diff, std::hypot(a.fx[i] - b.fx[i], a.fy[i] - b.fy[i]), std::abs(a.tq[i] - b.tq[i]) / 1e-3});
+  }
+  ASSERT_GT(one.world().table.pass_j.size(), 200u) << "too few contacts to cut the table";
+  ASSERT_GT(fmax, 0.0);
+  EXPECT_LT(diff, 1e-12 * fmax) << "largest force difference " << diff << " N of " << fmax << " N";
+}
+
+// A recorded step (snapshot, contacts) computes the same forces as an unrecorded one, with
+// the chunks run in turn: taking snapshots must not change the trajectory.
+TEST(Threads, RecordingStepsDoNotChangeTheTwoThreadTrajectory) {
+  Simulation plain(parse_config(small_cell(2))), recorded(parse_config(small_cell(2)));
+  plain.init();
+  recorded.init();
+  const long steps = std::lround((plain.schedule().shear_start + 0.05) / plain.world().dt);
+  plain.advance(steps);
+  long done = 0;
+  while (done < steps) {
+    const long batch = std::min(49L, steps - done);
+    recorded.advance(batch);
+    done += batch;
+    if (done < steps) {
+      recorded.snapshot();
+      ++done;
+    }
+  }
+  ASSERT_GT(recorded.last_record().n_contacts, 0);
+  EXPECT_TRUE(plain.world().d.x == recorded.world().d.x);
+  EXPECT_TRUE(plain.world().d.vy == recorded.world().d.vy);
+}
+
+// The flush mode is per thread: the worker threads must set it too. Four free disks give a
+// first chunk of none and a second of all four, so a worker thread steps every disk. They
+// start at 1e-300 m/s, below v_reg: the bottom friction's decay (19.6 s-1) would take them
+// below the smallest normal number (2.2e-308) within 0.9 s.
+TEST(Threads, WorkerThreadsFlushSubnormals) {
+  std::vector<Disk> disks = {{0.0, 0.0, 1e-300, 0.0}, {0.05, 0.0, 0.0, -7e-301}, {0.0, 0.05, 3e-301, 4e-301},
+                             {0.05, 0.05, -5e-301, 2e-301}};
+  nlohmann::json j = particles_config(disks, {{"tangential_law", "regularized"}}, 2.0);
+  j["bottom_friction"] = {{"mu", 2e-5}};
+  j["numerics"] = {{"threads", 2}};
+  // New threads inherit the mode of the thread that makes them, which may be in or out of the
+  // stepper: take it away from every thread of the team first.
+#if defined(_OPENMP) && defined(SHEARCELL_HAVE_MXCSR)
+#pragma omp parallel num_threads(2)
+  _mm_setcsr(_mm_getcsr() & ~(FlushSubnormals::kFtz | FlushSubnormals::kDaz));
+#endif
+  Simulation sim(parse_config(j));
+  sim.init();
+  ASSERT_EQ(chunk_begin(4, 2, 1), 0u);
+  sim.advance(std::lround(2.0 / sim.world().dt));
+  const Disks& d = sim.world().d;
+  for (const auto* v : {&d.vx, &d.vy, &d.ux, &d.uy, &d.fx, &d.fy})
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_NE(std::fpclassify((*v)[i]), FP_SUBNORMAL) << "disk " << i << ": " << (*v)[i];
+  EXPECT_LT(std::abs(d.vx[0]), 1e-302) << "the disks should have decayed";
+}
+
+TEST(Threads, ACountOutsideOneToSixtyFourIsRefusedNamingTheKey) {
+  for (int bad : {0, 65}) {
+    try {
+      parse_config(small_cell(bad));
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("numerics.threads"), std::string::npos) << e.what();
+    }
+  }
+}
