@@ -12,9 +12,11 @@ profile: paper
 # in the kernel seed (species order on the lattice, initial velocities), seeds kernel.seed +
 # seed_offset + k; a study may set its own `seeds`. A second full run with another seed_offset
 # (e.g. --config seed_offset=100) draws another seed set.
-# 4 seeds per 2-revolution point, 3 for the 6-revolution reference and reversed runs (which
-# average 5 revolutions and cost 2.7 short runs each): README "Seeds behind the verdicts".
-seeds: 4
+# 8 seeds per 2-revolution point, 6 for the 6-revolution reference and reversed runs (which
+# average 5 revolutions and cost 2.7 short runs each), chosen by python3 -m
+# paper_checks.stability: two full runs at 4 and 3 judge 1.6 claims differently on average, at
+# 8 and 6 0.7, at 16 and 12 0.2 (README "Seeds behind the verdicts"; docs/statistics.md §5).
+seeds: 8
 seed_offset: 0
 
 # The numerical setting by name (docs/accuracy.md): paper is Table II's, velocity Verlet at
@@ -116,7 +118,7 @@ studies:
     figures: [1, 2, 3, 9, 10, 11, 12, 13, 14, 17, 19, 20, 21]
     description: "the reference run (mu_bottom = 2e-5), 6 revolutions with contacts"
     from: reference
-    seeds: 3
+    seeds: 6
   phi:
     figures: [15, 16]
     description: "packing fraction (paper definition: disk count scaled from 2911 at 0.811); mu_bottom = 2e-5"
@@ -138,7 +140,7 @@ studies:
     figures: [20]
     description: "inner ring turning clockwise (Fig. 20d), reference otherwise, 6 revolutions with contacts"
     from: reference
-    seeds: 3
+    seeds: 6
     set: {walls.inner.omega: -0.1}
 
 # The paper's averaging (Sec. III-V); times are after the start of shear.

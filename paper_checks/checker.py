@@ -198,29 +198,55 @@ def seed_counts(res, reads):
     return counts
 
 
-def evaluate(claim, res, defaults) -> Outcome:
+@dataclasses.dataclass
+class Measurement:
+    """A check's measurement with its seed errors, and the relation that judges it:
+    judge(m, scale) is the verdict of measurement m with every error interval scaled by `scale`."""
+    measured: object
+    relation: object
+    n_sigma: float
+    params: dict
+    counts: list
+    jk_note: str | None
+
+    def judge(self, m=None, scale=1.0):
+        return self.relation(self.measured if m is None else m, n_sigma=self.n_sigma * scale, **self.params)
+
+
+def measure(claim, res, defaults) -> Measurement:
+    """The quantity of a claim from the results, its errors raised to the seed jackknife's.
+    Raises NotComputable (and what a degenerate input raises) as the quantity does."""
     q = claim["quantity"]
     rel = RELATIONS[claim["relation"]["type"]]
     params = {k: v for k, v in claim["relation"].items() if k != "type"}
     k = float(params.pop("n_sigma", defaults["n_sigma"]))
     tracked = Tracked(res)
+    params = resolve(params)
+    quantity = QUANTITIES[q["name"]]
+    measured = quantity(tracked, **q.get("args", {}))
+    counts = seed_counts(res, tracked.reads)
+    se, jk_note = seed_jackknife(quantity, res, q.get("args", {}), tracked.reads, measured)
+    if se is not None:
+        measured = _with_errors(measured, se)
+    return Measurement(measured, rel, k, params, counts, jk_note)
+
+
+# degenerate input that a quantity did not foresee; reported, never a silent pass
+DEGENERATE = (ValueError, KeyError, IndexError, ZeroDivisionError, np.linalg.LinAlgError)
+
+
+def evaluate(claim, res, defaults) -> Outcome:
     try:
-        params = resolve(params)
-        quantity = QUANTITIES[q["name"]]
-        measured = quantity(tracked, **q.get("args", {}))
-        counts = seed_counts(res, tracked.reads)
-        se, jk_note = seed_jackknife(quantity, res, q.get("args", {}), tracked.reads, measured)
-        if se is not None:
-            measured = _with_errors(measured, se)
-        j = rel(measured, n_sigma=k, **params)
+        mm = measure(claim, res, defaults)
+        measured, counts, jk_note, k = mm.measured, mm.counts, mm.jk_note, mm.n_sigma
+        j = mm.judge()
         needed = projected = None
         if j.verdict == INCONCLUSIVE and not getattr(measured, "resolution", False):
             n = min(counts) if counts else 1
-            needed, projected = seeds_to_decide(lambda s: rel(measured, n_sigma=k * s, **params).verdict, n)
+            needed, projected = seeds_to_decide(lambda s: mm.judge(scale=s).verdict, n)
     except NotComputable as e:
         return Outcome(NOT_COMPUTABLE, reason=str(e))
-    except (ValueError, KeyError, IndexError, ZeroDivisionError, np.linalg.LinAlgError) as e:
-        # degenerate input that a quantity did not foresee; reported, never a silent pass
+    except DEGENERATE as e:
         return Outcome(NOT_COMPUTABLE, reason=f"{type(e).__name__}: {e}")
     value = err = None
     if isinstance(measured, Scalar):
