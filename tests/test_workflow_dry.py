@@ -82,3 +82,14 @@ def test_lint_leaves_only_the_software_environment(workdir):
     assert report["snakefiles"] == []
     titles = {lint["title"] for rule in report["rules"] for lint in rule["lints"]}
     assert titles == {"Specify a conda environment or container for each rule."}, titles
+
+
+def test_a_run_on_two_threads_holds_two_cores(workdir):
+    # numerics.threads in the kernel config: the simulate job reserves that many cores
+    (workdir / "threads.yaml").write_text(yaml.safe_dump({"kernel": {"numerics": {"threads": 2}}}))
+    res = snakemake(["all", "-n", "--cores", "4", "--configfile", "config/paper.yaml", "threads.yaml"], workdir,
+                    timeout=300)
+    assert res.returncode == 0, res.stderr + res.stdout
+    stats = {m[0]: (int(m[1]), int(m[2])) for m in
+             re.findall(r"^(\w+)\s+\d+\s+(\d+)\s+(\d+)\s*$", res.stdout + res.stderr, re.M)}
+    assert stats["simulate"] == (2, 2)

@@ -113,6 +113,11 @@ def run_runtime(wildcards):
     return table.get(PLAN.run_schedule[wildcards.run_id], 60)
 
 
+def run_threads(wildcards):
+    # a run given numerics.threads (docs/speed.md, "Two cores") holds that many cores
+    return int(PLAN.runs[wildcards.run_id].get("numerics", {}).get("threads", 1))
+
+
 def study_reduced(wildcards):
     return [f"results/reduced/{rid}.nc" for rid in PLAN.study_runs(wildcards.study)]
 

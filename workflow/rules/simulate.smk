@@ -31,7 +31,7 @@ rule simulate:
     params:
         # not an input: editing how a run is started (or resumed) changes no result
         script="workflow/scripts/simulate.sh",
-    threads: 1
+    threads: run_threads
     resources:
         mem_mb=config["resources"]["simulate_mem_mb"],
         runtime=run_runtime,
