@@ -42,9 +42,9 @@ SIGINT/SIGTERM; --resume continues from the checkpoint, refusing a missing, dama
 foreign one; --resume-or-start resumes when the checkpoint is good and otherwise says why and
 starts afresh. --stop-at T acts as an interruption at simulated time T (for tests).
 bench times --steps steps of each named case (--list names them; default: sheared) on
-one thread after preparing the reference cell (or from snapshot N of RUN.h5 with --state),
---repeat times round-robin, and prints ns per particle-step (thread CPU time; wall time for
-the two-threads case).
+one thread (two-threads: two) after preparing the reference cell (or from snapshot N of
+RUN.h5 with --state), --repeat times round-robin, and prints ns per particle-step (thread CPU
+time; wall time for two-threads).
 export writes snapshot N of RUN.h5 (0-based, negative from the end; default -1, the last)
 as a LAMMPS data file (atom_style sphere, 2-D: disks, then the bumps of the inner and
 outer ring as atoms) and/or a LAMMPS text dump (--frame all: every snapshot); --forces
