@@ -185,3 +185,14 @@ def test_one_seed_is_todays_plan():
     plan = plan_of(merged(ONE_SEED))
     assert all(len(p.run_ids) == 1 and p.seeds == [1] for s in plan.studies.values() for p in s.points)
     assert len(plan.runs) == 21
+
+
+def test_the_half_seeds_overlay_runs_the_first_half_of_the_defaults_seeds():
+    from plan_helpers import ROOT, load_yaml
+    full = plan_of(merged())
+    half = plan_of(merged(load_yaml(str(ROOT / "config" / "seeds_half.yaml"))))
+    assert 2 * len(half.runs) == len(full.runs)
+    # all but the points served by the reference's runs beyond its 3 seeds are the default's runs
+    assert len(set(half.runs) - set(full.runs)) <= 4
+    assert half.studies["reference"].points[0].seeds == [1, 2, 3]
+    assert full.studies["reference"].points[0].seeds == [1, 2, 3, 4, 5, 6]
