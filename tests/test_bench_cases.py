@@ -38,7 +38,7 @@ def test_list_names_every_case():
     r = subprocess.run([str(KERNEL), "bench", "--list"], capture_output=True, text=True, check=True)
     names = [l.split()[0] for l in r.stdout.splitlines()]
     for n in ("sheared", "rest", "springs", "no-bottom-friction", "smooth-walls", "snapshots", "contacts",
-              "particles", "lammps-model"):
+              "particles", "lammps-model", "two-threads"):
         assert n in names
 
 
@@ -55,7 +55,8 @@ def test_cases_on_one_state(tmp_path):
     assert ref > 2.0  # a sheared packing, not a gas
     # The same state: the cases that keep the disks where they are keep their contacts (the
     # smooth rings stand where the bumps stood; the particles scene keeps the rings).
-    for name in ("springs", "no-bottom-friction", "smooth-walls", "snapshots", "contacts", "particles", "lammps-model"):
+    for name in ("springs", "no-bottom-friction", "smooth-walls", "snapshots", "contacts", "particles", "lammps-model",
+                 "two-threads"):
         assert abs(rows[name]["contacts"] - ref) < 0.25 * ref, name
     # Without rings nothing holds the packing: it comes apart.
     assert rows["particles-free"]["contacts"] < 0.5 * ref
