@@ -16,6 +16,21 @@ struct Disk {
   double x, y, vx = 0, vy = 0, spin = 0, radius = kSmallRadius;
 };
 
+// A small Couette cell, compressed and sheared with springs so that the contact history must
+// survive a checkpoint and each chunk's entries: 160 disks, 8 snapshots with contacts,
+// checkpoints every 0.3 s (the resume and threads tests).
+inline nlohmann::json spring_cell(int threads = 1) {
+  return {{"species", {{{"count", 140}}, {{"count", 20}}}},
+          {"walls", {{"inner", {{"radius", 0.05}, {"omega", 0.5}}}, {"outer", {{"radius", 0.09}}}}},
+          {"contact", {{"tangential_law", "spring"}, {"alpha", 0.5}}},
+          {"bottom_friction", {{"mu", 2e-5}}},
+          {"numerics", {{"threads", threads}}},
+          {"protocol", {{"compression_rate", 0.02}, {"relax_time", 0.2}, {"shear_time", 1.0}}},
+          {"output", {{"snapshots", {{"start", 0.1}, {"interval", 0.1}, {"count", 8}}},
+                      {"contacts", true}, {"observables_interval", 0.05}, {"checkpoint_interval", 0.3},
+                      {"progress_interval", 1e6}}}};
+}
+
 inline nlohmann::json particles_config(const std::vector<Disk>& disks, nlohmann::json contact, double time) {
   nlohmann::json ps = nlohmann::json::array();
   for (const Disk& d : disks)

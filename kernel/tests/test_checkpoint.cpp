@@ -7,18 +7,19 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 
+#include "files.hpp"
 #include "io/checkpoint.hpp"
 #include "io/os_file.hpp"
 #include "run/simulation.hpp"
 
 using namespace shearcell;
+using namespace shearcell::testing;
 namespace fs = std::filesystem;
 
 namespace {
 
-// 160 disks with spring history and contacts, as in test_resume.cpp.
+// spring_cell (helpers.hpp) without bottom friction, sheared 0.6 s, checkpoints every 0.2 s.
 nlohmann::json small_cell() {
   return {{"species", {{{"count", 140}}, {{"count", 20}}}},
           {"walls", {{"inner", {{"radius", 0.05}, {"omega", 0.5}}}, {"outer", {{"radius", 0.09}}}}},
@@ -27,15 +28,6 @@ nlohmann::json small_cell() {
           {"output", {{"snapshots", {{"start", 0.1}, {"interval", 0.1}, {"count", 5}}},
                       {"contacts", true}, {"observables_interval", 0.05}, {"checkpoint_interval", 0.2},
                       {"progress_interval", 1e6}}}};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-void spit(const fs::path& p, const std::string& s) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out.write(s.data(), static_cast<std::streamsize>(s.size()));
 }
 
 struct Fixture {

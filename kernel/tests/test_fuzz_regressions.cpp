@@ -6,20 +6,16 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 
+#include "files.hpp"
 #include "../fuzz/harness.hpp"
 #include "io/json_reader.hpp"
 #include "run/simulation.hpp"
 
+using namespace shearcell::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 template <class F>
 int replay(const char* target, F&& one) {

@@ -6,29 +6,21 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <string>
 
+#include "files.hpp"
 #include "io/os_file.hpp"
 #include "io/result_file.hpp"
 #include "io/sha256.hpp"
 #include "run/simulation.hpp"
 
 using namespace shearcell;
+using namespace shearcell::testing;
 namespace fs = std::filesystem;
 
 namespace {
 
 std::string sha(const std::string& s) { return Sha256::hex(Sha256::of(s.data(), s.size())); }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-void spit(const fs::path& p, const std::string& s) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out.write(s.data(), static_cast<std::streamsize>(s.size()));
-}
 
 // A two-disk run, small enough to flip many of its bytes.
 std::string small_result(const fs::path& dir) {

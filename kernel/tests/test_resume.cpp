@@ -3,34 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
+#include "files.hpp"
+#include "helpers.hpp"
 #include "run/simulation.hpp"
 
 using namespace shearcell;
+using namespace shearcell::testing;
 namespace fs = std::filesystem;
-
-namespace {
-
-// A small couette cell: 160 disks, compressed, sheared with springs (history must survive).
-nlohmann::json small_cell() {
-  return {{"species", {{{"count", 140}}, {{"count", 20}}}},
-          {"walls", {{"inner", {{"radius", 0.05}, {"omega", 0.5}}}, {"outer", {{"radius", 0.09}}}}},
-          {"contact", {{"tangential_law", "spring"}, {"alpha", 0.5}}},
-          {"bottom_friction", {{"mu", 2e-5}}},
-          {"protocol", {{"compression_rate", 0.02}, {"relax_time", 0.2}, {"shear_time", 1.0}}},
-          {"output", {{"snapshots", {{"start", 0.1}, {"interval", 0.1}, {"count", 8}}},
-                      {"contacts", true}, {"observables_interval", 0.05}, {"checkpoint_interval", 0.3},
-                      {"progress_interval", 1e6}}}};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-}  // namespace
 
 TEST(Resume, InterruptedRunGivesTheSameFileBitForBit) {
   const fs::path dir = fs::temp_directory_path() / "shearcell_resume_test";
@@ -39,19 +19,19 @@ TEST(Resume, InterruptedRunGivesTheSameFileBitForBit) {
   fs::remove(a);
   fs::remove(b);
   {
-    Simulation sim(parse_config(small_cell()));
+    Simulation sim(parse_config(spring_cell()));
     ASSERT_EQ(sim.run({a, false, -1, false}), kOk);
   }
   double stop_at = 0;
   {
-    Simulation sim(parse_config(small_cell()));
+    Simulation sim(parse_config(spring_cell()));
     stop_at = sim.schedule().shear_start + 0.45;  // after a checkpoint and some snapshots
     ASSERT_EQ(sim.run({b, false, stop_at, false}), kInterrupted);
   }
   EXPECT_FALSE(fs::exists(b)) << "an interrupted run must not leave a result file";
   EXPECT_TRUE(fs::exists(b + ".ckpt"));
   {
-    Simulation sim(parse_config(small_cell()));
+    Simulation sim(parse_config(spring_cell()));
     ASSERT_EQ(sim.run({b, true, -1, false}), kOk);
   }
   const std::string fa = slurp(a), fb = slurp(b);
@@ -66,10 +46,10 @@ TEST(Resume, RefusesACheckpointOfAnotherConfig) {
   fs::create_directories(dir);
   const std::string out = (dir / "x.h5").string();
   {
-    Simulation sim(parse_config(small_cell()));
+    Simulation sim(parse_config(spring_cell()));
     ASSERT_EQ(sim.run({out, false, 0.5, false}), kInterrupted);
   }
-  nlohmann::json other = small_cell();
+  nlohmann::json other = spring_cell();
   other["seed"] = 2;
   Simulation sim(parse_config(other));
   EXPECT_THROW(sim.run({out, true, -1, false}), ConfigError);

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
+#include "files.hpp"
 #include "helpers.hpp"
 #include "numerics/flush_subnormals.hpp"
 #include "run/simulation.hpp"
@@ -36,11 +36,6 @@ int count_subnormal(const std::vector<double>& v) {
   int n = 0;
   for (double x : v) n += std::fpclassify(x) == FP_SUBNORMAL;
   return n;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 }  // namespace

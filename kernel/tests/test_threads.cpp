@@ -5,10 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 
+#include "files.hpp"
 #include "helpers.hpp"
 #include "numerics/chunks.hpp"
 #include "run/simulation.hpp"
@@ -16,39 +14,6 @@
 
 using namespace shearcell;
 using namespace shearcell::testing;
-namespace fs = std::filesystem;
-
-namespace {
-
-// The resume test's cell (160 disks, springs, so the history of each chunk's entries counts).
-nlohmann::json small_cell(int threads) {
-  return {{"species", {{{"count", 140}}, {{"count", 20}}}},
-          {"walls", {{"inner", {{"radius", 0.05}, {"omega", 0.5}}}, {"outer", {{"radius", 0.09}}}}},
-          {"contact", {{"tangential_law", "spring"}, {"alpha", 0.5}}},
-          {"bottom_friction", {{"mu", 2e-5}}},
-          {"numerics", {{"threads", threads}}},
-          {"protocol", {{"compression_rate", 0.02}, {"relax_time", 0.2}, {"shear_time", 1.0}}},
-          {"output", {{"snapshots", {{"start", 0.1}, {"interval", 0.1}, {"count", 8}}},
-                      {"contacts", true}, {"observables_interval", 0.05}, {"checkpoint_interval", 0.3},
-                      {"progress_interval", 1e6}}}};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-struct TempDir {
-  fs::path p;
-  explicit TempDir(const char* name) : p(fs::temp_directory_path() / name) {
-    fs::remove_all(p);
-    fs::create_directories(p);
-  }
-  ~TempDir() { fs::remove_all(p); }
-  std::string operator/(const char* f) const { return (p / f).string(); }
-};
-
-}  // namespace
 
 TEST(Threads, ChunksCoverTheRangeAndStartAtMultiplesOfFour) {
   for (std::size_t n : {0u, 1u, 3u, 4u, 5u, 17u, 1000u, 2911u})
@@ -68,7 +33,7 @@ TEST(Threads, ChunksCoverTheRangeAndStartAtMultiplesOfFour) {
 TEST(Threads, TwoThreadsWriteTheSameFileTwice) {
   const TempDir dir("shearcell_threads_twice");
   for (const char* f : {"a.h5", "b.h5"}) {
-    Simulation sim(parse_config(small_cell(2)));
+    Simulation sim(parse_config(spring_cell(2)));
     ASSERT_EQ(sim.run({dir / f, false, -1, false}), kOk);
   }
   const std::string a = slurp(dir / "a.h5"), b = slurp(dir / "b.h5");
@@ -79,15 +44,15 @@ TEST(Threads, TwoThreadsWriteTheSameFileTwice) {
 TEST(Threads, AnInterruptedTwoThreadRunResumesBitForBit) {
   const TempDir dir("shearcell_threads_resume");
   {
-    Simulation sim(parse_config(small_cell(2)));
+    Simulation sim(parse_config(spring_cell(2)));
     ASSERT_EQ(sim.run({dir / "straight.h5", false, -1, false}), kOk);
   }
   {
-    Simulation sim(parse_config(small_cell(2)));
+    Simulation sim(parse_config(spring_cell(2)));
     ASSERT_EQ(sim.run({dir / "resumed.h5", false, sim.schedule().shear_start + 0.45, false}), kInterrupted);
   }
   {
-    Simulation sim(parse_config(small_cell(2)));
+    Simulation sim(parse_config(spring_cell(2)));
     ASSERT_EQ(sim.run({dir / "resumed.h5", true, -1, false}), kOk);
   }
   EXPECT_TRUE(slurp(dir / "straight.h5") == slurp(dir / "resumed.h5"));
@@ -98,7 +63,7 @@ TEST(Threads, AnInterruptedTwoThreadRunResumesBitForBit) {
 // transplanted state starts without it.)
 TEST(Threads, TwoThreadsGiveTheOneThreadForcesToRounding) {
   auto cell = [](int threads) {
-    nlohmann::json j = small_cell(threads);
+    nlohmann::json j = spring_cell(threads);
     j["contact"] = {{"tangential_law", "regularized"}};
     j["walls"]["outer"]["radius"] = 0.074;  // phi ~ 0.8: the resume cell itself is a loose gas
     return parse_config(j);
@@ -124,7 +89,7 @@ TEST(Threads, TwoThreadsGiveTheOneThreadForcesToRounding) {
 // A recorded step (snapshot, contacts) computes the same forces as an unrecorded one, with
 // the chunks run in turn: taking snapshots must not change the trajectory.
 TEST(Threads, RecordingStepsDoNotChangeTheTwoThreadTrajectory) {
-  Simulation plain(parse_config(small_cell(2))), recorded(parse_config(small_cell(2)));
+  Simulation plain(parse_config(spring_cell(2))), recorded(parse_config(spring_cell(2)));
   plain.init();
   recorded.init();
   const long steps = std::lround((plain.schedule().shear_start + 0.05) / plain.world().dt);
@@ -173,7 +138,7 @@ TEST(Threads, WorkerThreadsFlushSubnormals) {
 TEST(Threads, ACountOutsideOneToSixtyFourIsRefusedNamingTheKey) {
   for (int bad : {0, 65}) {
     try {
-      parse_config(small_cell(bad));
+      parse_config(spring_cell(bad));
       ADD_FAILURE() << bad << " accepted";
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("numerics.threads"), std::string::npos) << e.what();
