@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from paper_checks import checker, stability
-from paper_checks.model import Scalar, Series
+from paper_checks.model import Profile, ProfilePair, Scalar, Series
 from paper_checks.relations import RELATIONS
 
 AT_BOUND = 1 - (0.9545 ** 2 + 2 * 0.02275 ** 2)
@@ -62,6 +62,20 @@ def test_a_series_scatters_each_value_by_its_own_error():
                       for _ in range(4000)])
     assert np.std(draws[:, 0]) == pytest.approx(0.1, rel=0.05)
     assert np.all(draws[:, 1] == 5.0)
+
+
+def test_both_curves_of_a_pair_and_a_profile_scatter_by_their_errors_over_root_f():
+    rng = np.random.default_rng(3)
+    x = np.array([0.0, 1.0])
+    pair = ProfilePair(x, np.zeros(2), np.ones(2), np.full(2, 0.2), np.full(2, 0.4))
+    draws = [stability.scattered(pair, 4, rng) for _ in range(4000)]
+    assert np.std([d.y1[0] for d in draws]) == pytest.approx(0.1, rel=0.05)
+    assert np.std([d.y2[1] for d in draws]) == pytest.approx(0.2, rel=0.05)
+    assert np.allclose(draws[0].err2, 0.2)
+    one_sided = stability.scattered(ProfilePair(x, np.zeros(2), np.ones(2), None, np.full(2, 0.4)), 4, rng)
+    assert np.all(one_sided.y1 == 0.0)
+    prof = [stability.scattered(Profile(x, np.zeros(2), np.full(2, 0.3)), 9, rng).y[1] for _ in range(4000)]
+    assert np.std(prof) == pytest.approx(0.1, rel=0.05)
 
 
 def test_the_expected_number_is_the_sum_over_checks():
