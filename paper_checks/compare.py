@@ -4,10 +4,17 @@ paper run with seed_offset 0 and 100 (README "Verdicts that hold"):
     python3 -m paper_checks.compare A/results/checks.json B/results/checks.json --md compare.md
 
 Prints (or writes) a markdown table of every check's verdict and value in both, the claims of
-each, and the checks whose verdicts differ. Exit 0 when every verdict is the same, 1 when one
-differs, 2 when the two files do not hold the same checks. --computable-in-both compares only
-the checks that are not NOT COMPUTABLE in either (a second run still under way: the checks of
-the studies it has finished).
+each, and the checks whose verdicts differ. Exit 0 when the runs agree, 1 when they do not, 2
+when the two files do not hold the same checks. What agreeing means is --agree-on:
+
+  verdicts  every check's verdict the same (the default; a chance, not a property: a check
+            whose value sits on its bound is decided in 4.6 % of runs at any seed count, so
+            two runs differ in a verdict or two whatever the seeds, docs/statistics.md §5)
+  claims    no check PASSes in one run and FAILs in the other, and every claim has the same
+            status (reproduced, not reproduced, undecided): the results a reader takes away
+
+--computable-in-both compares only the checks that are not NOT COMPUTABLE in either (a second
+run still under way: the checks of the studies it has finished).
 """
 from __future__ import annotations
 
@@ -39,7 +46,8 @@ def kind_of_difference(va, vb):
 
 
 def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
-    """(markdown lines, ids whose verdicts differ, ids in only one file)"""
+    """(markdown lines, ids whose verdicts differ, ids in only one file, claims whose status
+    differs)"""
     (da, a), (db, b) = load(a_path), load(b_path)
     only = sorted(set(a) ^ set(b))
     both = [i for i in a if i in b]
@@ -76,10 +84,15 @@ def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
         partial = {r["claim"] for i, r in a.items() if i in left_out}
         claims = [n for n in claims if n not in partial]
     lines += ["", f"| claim | {na} | {nb} | same |", "|---|---|---|---|"]
+    claims_differ = []
     for n in claims:
         sa, sb = (ca.get(n) or {}).get("status", "—"), (cb.get(n) or {}).get("status", "—")
         lines.append(f"| {n} | {sa} | {sb} | {'yes' if sa == sb else '**no**'} |")
-    return lines, differ, only
+        if sa != sb:
+            claims_differ.append(n)
+    lines += ["", f"**{len(claims) - len(claims_differ)} of {len(claims)} claims the same**"
+              + (f"; differ: {', '.join(str(n) for n in claims_differ)}" if claims_differ else "") + "."]
+    return lines, differ, only, claims_differ
 
 
 def contradictions(a_path, b_path):
@@ -95,21 +108,28 @@ def main(argv=None) -> int:
     p.add_argument("b")
     p.add_argument("--names", default="A,B", help="labels of the two runs, comma-separated")
     p.add_argument("--md", help="write the table here instead of stdout")
+    p.add_argument("--agree-on", choices=("verdicts", "claims"), default="verdicts",
+                   help="verdicts: every verdict the same; claims: no PASS against FAIL and "
+                        "every claim's status the same")
     p.add_argument("--computable-in-both", action="store_true",
                    help="compare only the checks computable in both (a run still under way)")
     args = p.parse_args(argv)
     names = tuple(args.names.split(",", 1)) if "," in args.names else (args.names, "B")
-    lines, differ, only = compare(args.a, args.b, names, args.computable_in_both)
+    lines, differ, only, claims_differ = compare(args.a, args.b, names, args.computable_in_both)
+    contradict = contradictions(args.a, args.b)
     text = "\n".join(lines) + "\n"
     if args.md:
         with open(args.md, "w", encoding="utf-8") as f:
             f.write(text)
     else:
         sys.stdout.write(text)
-    print(f"paper_checks.compare: {len(differ)} verdicts differ, {len(contradictions(args.a, args.b))} "
-          "of them PASS against FAIL" + (f", {len(only)} checks in one file only" if only else ""),
+    print(f"paper_checks.compare: {len(differ)} verdicts differ, {len(contradict)} of them PASS against "
+          f"FAIL; {len(claims_differ)} claims differ" + (f", {len(only)} checks in one file only" if only else ""),
           file=sys.stderr)
-    return 2 if only else (1 if differ else 0)
+    if only:
+        return 2
+    disagree = differ if args.agree_on == "verdicts" else contradict + claims_differ
+    return 1 if disagree else 0
 
 
 if __name__ == "__main__":

@@ -104,3 +104,22 @@ def test_an_undecided_verdict_is_told_from_a_contradiction(tmp_path, capsys):
     assert [compare.kind_of_difference(*p) for p in (("PASS", "PASS"), ("FAIL", "PASS"),
             ("INCONCLUSIVE", "FAIL"), ("NOT COMPUTABLE", "PASS"))] == [
         "", "contradict", "undecided in one", "computable in one"]
+
+
+def test_agreeing_on_claims_forgives_a_verdict_undecided_in_one_but_not_a_claim_or_a_contradiction(tmp_path, capsys):
+    a = write(tmp_path / "a.json", RECORDS)
+    # e2 INCONCLUSIVE -> FAIL: a verdict differs, claim 5 stays not reproduced (e1 FAILs)
+    same_claims = write(tmp_path / "b.json", [dict(r, verdict="FAIL") if r["id"] == "e2" else r for r in RECORDS])
+    assert compare.main([str(a), str(same_claims)]) == 1
+    assert compare.main([str(a), str(same_claims), "--agree-on", "claims"]) == 0
+    out = capsys.readouterr()
+    assert "**5 of 5 claims the same**." in out.out and "0 claims differ" in out.err
+    # b2 FAIL -> INCONCLUSIVE: claim 2 goes from not reproduced to undecided
+    other_claim = write(tmp_path / "c.json", [dict(r, verdict="INCONCLUSIVE") if r["id"] == "b2" else r for r in RECORDS])
+    assert compare.main([str(a), str(other_claim), "--agree-on", "claims"]) == 1
+    out = capsys.readouterr()
+    assert "claims the same**; differ: 2." in out.out and "1 claims differ" in out.err
+    # the experiment's check FAIL -> PASS: no numbered claim moves, but it is a contradiction
+    contradiction = write(tmp_path / "d.json", [dict(r, verdict="PASS") if r["id"] == "x1" else r for r in RECORDS])
+    assert compare.main([str(a), str(contradiction), "--agree-on", "claims"]) == 1
+    assert "1 of them PASS against FAIL; 0 claims differ" in capsys.readouterr().err
