@@ -46,8 +46,8 @@ def kind_of_difference(va, vb):
 
 
 def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
-    """(markdown lines, ids whose verdicts differ, ids in only one file, claims whose status
-    differs)"""
+    """(markdown lines, ids whose verdicts differ, ids in only one file, ids PASS in one and FAIL
+    in the other, claims whose status differs)"""
     (da, a), (db, b) = load(a_path), load(b_path)
     only = sorted(set(a) ^ set(b))
     both = [i for i in a if i in b]
@@ -92,7 +92,7 @@ def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
             claims_differ.append(n)
     lines += ["", f"**{len(claims) - len(claims_differ)} of {len(claims)} claims the same**"
               + (f"; differ: {', '.join(str(n) for n in claims_differ)}" if claims_differ else "") + "."]
-    return lines, differ, only, claims_differ
+    return lines, differ, only, contradict, claims_differ
 
 
 def contradictions(a_path, b_path):
@@ -115,8 +115,7 @@ def main(argv=None) -> int:
                    help="compare only the checks computable in both (a run still under way)")
     args = p.parse_args(argv)
     names = tuple(args.names.split(",", 1)) if "," in args.names else (args.names, "B")
-    lines, differ, only, claims_differ = compare(args.a, args.b, names, args.computable_in_both)
-    contradict = contradictions(args.a, args.b)
+    lines, differ, only, contradict, claims_differ = compare(args.a, args.b, names, args.computable_in_both)
     text = "\n".join(lines) + "\n"
     if args.md:
         with open(args.md, "w", encoding="utf-8") as f:
