@@ -48,3 +48,11 @@ resources:
 
 # a short movie: 60 of the 240 snapshots, small frames
 movies: {every: 4, size: 480, runtime_min: 10}
+
+# the jamming scan on the small cell: two packing fractions, two seeds, 1.5 revolutions
+readings:
+  jamming:
+    phi: [0.80, 0.83]
+    seeds: 2
+    shear: {revolutions: 1.5, snapshots: {start: 6.28, interval: 0.5, count: 6}}
+    criterion: {r_min: 3.0}

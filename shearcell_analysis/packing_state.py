@@ -66,23 +66,33 @@ def disk_overlaps(pos, radius):
     return pairs[hit], ov[hit]
 
 
-def rattlers(n, pairs, wall_contacts, min_contacts=2):
-    """Boolean [n]: disks left with fewer than min_contacts after recursive removal."""
+def backbone(n, pairs, wall_contacts, min_contacts=2):
+    """(rattler [n] bool, z [n]): the disks left with fewer than min_contacts when such disks are
+    removed round after round, and each remaining disk's contacts with the remaining disks and
+    the walls (0 for a rattler): the contacts that can carry load."""
     alive = np.ones(n, bool)
     while True:
         keep = alive[pairs[:, 0]] & alive[pairs[:, 1]] if len(pairs) else np.zeros(0, bool)
         z = np.bincount(pairs[keep].ravel(), minlength=n) + wall_contacts
         dead = alive & (z < min_contacts)
         if not dead.any():
-            return ~alive
+            return ~alive, np.where(alive, z, 0)
         alive &= ~dead
 
 
-def state(pos, radius, walls, k_n, d_small, ring_angles=(0.0, 0.0)):
+def rattlers(n, pairs, wall_contacts, min_contacts=2):
+    """Boolean [n]: disks left with fewer than min_contacts after recursive removal."""
+    return backbone(n, pairs, wall_contacts, min_contacts)[0]
+
+
+def state(pos, radius, walls, k_n, d_small, ring_angles=(0.0, 0.0), outside=None):
     """The packing state of one configuration (dict of numbers; see the module docstring).
 
     walls: {"inner": {...}, "outer": {...}} with radius, bump_radius, bump_offset, bump_angle0
-    (the run file's /walls); ring_angles: the inner and outer ring's angle at this snapshot."""
+    (the run file's /walls); ring_angles: the inner and outer ring's angle at this snapshot;
+    outside: r (in d_small from the inner ring) from which the `outside_*` numbers are taken
+    (the disks outside the shear zone), None for none. Rattlers are found over the whole
+    packing either way: a disk outside is held only if its network is."""
     pos = np.asarray(pos, float)
     radius = np.asarray(radius, float)
     n = len(radius)
@@ -96,12 +106,12 @@ def state(pos, radius, walls, k_n, d_small, ring_angles=(0.0, 0.0)):
         out[f"load_{name}"] = float(k_n * o.sum() / (2 * np.pi * float(walls[name]["radius"])))
         out[f"contacts_{name}"] = int(len(d))
     z = z_disk + z_wall
-    rat = rattlers(n, pairs, z_wall)
+    rat, z_load = backbone(n, pairs, z_wall)
     r = (np.hypot(pos[:, 0], pos[:, 1]) - float(walls["inner"]["radius"])) / d_small
     out.update({
         "disks": n,
         "Z": float(z.mean()),
-        "Z_backbone": float(z[~rat].mean()) if (~rat).any() else 0.0,
+        "Z_backbone": float(z_load[~rat].mean()) if (~rat).any() else 0.0,
         "no_contact_fraction": float((z == 0).mean()),
         "load_fraction": float(1.0 - rat.mean()),
         "overlap_mean": float(ov.mean() / d_small) if len(ov) else 0.0,
@@ -110,13 +120,23 @@ def state(pos, radius, walls, k_n, d_small, ring_angles=(0.0, 0.0)):
         "band_load_fraction": [float(1.0 - rat[(r >= a) & (r < b)].mean()) if ((r >= a) & (r < b)).any() else np.nan
                                for a, b in BANDS],
     })
+    if outside is not None:
+        out.update(_region(r >= float(outside), z, z_load, rat, "outside"))
     return out
+
+
+def _region(sel, z, z_load, rat, name):
+    held = sel & ~rat
+    return {f"{name}_disks": int(sel.sum()),
+            f"{name}_Z": float(z[sel].mean()) if sel.any() else 0.0,
+            f"{name}_load_fraction": float(held.sum() / sel.sum()) if sel.any() else 0.0,
+            f"{name}_Z_backbone": float(z_load[held].mean()) if held.any() else 0.0}
 
 
 STATE_VARS = {
     # name: (units, long_name)
     "Z": ("1", "contacts per disk (disk-disk counted for both disks, ring and bump contacts for the disk)"),
-    "Z_backbone": ("1", "contacts per load-bearing disk"),
+    "Z_backbone": ("1", "contacts per load-bearing disk, with load-bearing disks and the walls"),
     "no_contact_fraction": ("1", "fraction of disks touching nothing"),
     "load_fraction": ("1", "fraction of disks carrying load (not rattlers: >= 2 contacts after recursive removal)"),
     "overlap_mean": ("1", "mean disk-disk overlap / d_small"),

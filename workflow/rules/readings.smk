@@ -1,10 +1,11 @@
-# The jamming point of this disk mixture (docs/workflow.md, "Readings of the paper, tested"):
-# the reference cell filled to geometric packing fractions `readings.jamming.phi`, with friction
-# mu = each of `readings.jamming.mu`, compressed by the paper's protocol (the kernel config of the
-# `reference` run otherwise) and measured after relaxation: contacts per disk, the fraction of
-# disks that carry load, overlaps, the load on the rings (shearcell_analysis/packing_state.py).
-# A packing below jamming has no load-bearing network: the question behind the force tail, the
-# far field and phi = 0.834 "blocked". Target: `snakemake --cores 2 jamming` (a minute a point).
+# The jamming scan (docs/jammed.md): the reference cell filled to each geometric phi of
+# `readings.jamming.phi`, with friction mu = each of `readings.jamming.mu`, `seeds` seeds per
+# point, compressed by the paper's protocol (the `reference` run's kernel config otherwise); the
+# mu of `sheared_mu` are sheared through revolution 2. Each run's packing state (contacts per
+# disk, load-bearing fraction, ring loads; shearcell_analysis/jamming.py) after compression and
+# in every snapshot of revolution 2, and the rule's calibrated reference cell: the smallest phi
+# from which every seed stays load-bearing outside the shear zone. Target: `snakemake --cores 2
+# jamming` (results/readings/jamming.{json,md,png}).
 
 # The scan's points and configs: readings_plan.smk.
 
@@ -33,7 +34,7 @@ rule jamming_run:
     threads: 1
     resources:
         mem_mb=1000,
-        runtime=30,
+        runtime=60,
     shell:
         "{input.kernel} run {input.config} -o {output} > {log} 2>&1"
 
@@ -45,10 +46,14 @@ rule jamming:
     output:
         json="results/readings/jamming.json",
         md="results/readings/jamming.md",
+        png="results/readings/jamming.png",
+    params:
+        scan=JAMMING,
+        literal_fill=jamming_literal_fill(),
     log:
         "logs/readings/jamming.log",
     resources:
         mem_mb=2000,
         runtime=10,
     script:
-        "../scripts/jamming_table.py"
+        "../scripts/jamming_scan.py"

@@ -1,23 +1,52 @@
 # The jamming scan's points and their kernel configs (functions only: the rules are in readings.smk).
+# A point is mu<mu>_phi<phi>_s<seed>: the reference run's kernel config filled to geometric phi,
+# with friction mu on every contact, kernel seed <seed>; sheared (readings.jamming.shear) when
+# mu is one of sheared_mu, else ended right after relaxation (docs/jammed.md).
 
 JAMMING = config["readings"]["jamming"]
-JAMMING_POINTS = [f"mu{mu:g}_phi{phi:g}" for mu in JAMMING["mu"] for phi in JAMMING["phi"]]
+
+
+def _jamming_seeds():
+    # seeds as the studies draw them, kernel.seed + seed_offset + k (docs/statistics.md)
+    first = int(config["kernel"].get("seed", 1)) + int(config.get("seed_offset", 0))
+    return [first + k for k in range(int(JAMMING["seeds"]))]
+
+
+JAMMING_POINTS = [f"mu{mu:g}_phi{phi:g}_s{seed}" for mu in JAMMING["mu"] for phi in JAMMING["phi"]
+                  for seed in _jamming_seeds()]
+
+
+def jamming_point(name):
+    """(mu, phi, seed) of a point's name."""
+    import re
+    m = re.fullmatch(r"mu([0-9.e-]+)_phi([0-9.e-]+)_s([0-9]+)", name)
+    return float(m.group(1)), float(m.group(2)), int(m.group(3))
 
 
 def jamming_config_text(wildcards):
     import copy
-    import re
-    m = re.fullmatch(r"mu([0-9.e-]+)_phi([0-9.e-]+)", wildcards.point)
-    mu, phi = float(m.group(1)), float(m.group(2))
+    mu, phi, seed = jamming_point(wildcards.point)
     ref = next(p.run_id for p in PLAN.studies["reference"].points)
     cfg = copy.deepcopy(PLAN.runs[ref])
+    cfg["seed"] = seed
     for key in ("mu_disk", "mu_wall", "mu_bump"):
         cfg["contact"][key] = mu
-    for sp in cfg["species"]:
-        sp.pop("count", None)
     cfg["fill"].update({"phi": phi, "phi_definition": "geometric"})
-    # the compressed state is measured before the shear starts; a few steps of shear close the run
     cfg["protocol"].pop("shear_time", None)
-    cfg["protocol"]["shear_revolutions"] = 0.001
-    cfg["output"] = {"snapshots": {"start": 0.0, "interval": 0.01, "count": 1}, "contacts": False}
+    if any(abs(mu - m) < 1e-12 for m in JAMMING["sheared_mu"]):
+        shear = JAMMING["shear"]
+        cfg["protocol"]["shear_revolutions"] = shear["revolutions"]
+        cfg["output"] = {"snapshots": dict(shear["snapshots"]), "contacts": False}
+    else:
+        # the compressed state is measured before the shear starts; a few steps of shear close the run
+        cfg["protocol"]["shear_revolutions"] = 0.001
+        cfg["output"] = {"snapshots": {"start": 0.0, "interval": 0.01, "count": 1}, "contacts": False}
     return json.dumps(cfg, indent=2, sort_keys=True)
+
+
+def jamming_literal_fill():
+    """(phi, phi_definition) of the reference run's fill, for the literal cell's mark on the
+    scan's figure (its geometric phi follows from any scan run's derived phi_paper)."""
+    ref = next(p.run_id for p in PLAN.studies["reference"].points)
+    fill = PLAN.runs[ref].get("fill", {})
+    return [fill.get("phi"), fill.get("phi_definition", "paper")]

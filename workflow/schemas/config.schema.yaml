@@ -165,11 +165,40 @@ properties:
       jamming:
         type: object
         additionalProperties: false
-        description: "the jamming scan (`snakemake jamming`): the reference cell compressed to each geometric phi, for each mu"
+        description: "the jamming scan (`snakemake jamming`, docs/jammed.md): the reference cell compressed to each geometric phi, for each mu and seed; the mu of `sheared_mu` also sheared, and the smallest phi from which every seed stays load-bearing is the calibrated reference cell"
         default: {}
         properties:
-          phi: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 0.9}, description: "geometric packing fractions", default: [0.76, 0.78, 0.79, 0.80, 0.81, 0.82, 0.83, 0.84, 0.85]}
-          mu: {type: array, items: {type: number, minimum: 0}, description: "friction coefficients (disk-disk, wall, bump alike)", default: [0.44, 0.0]}
+          phi: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 0.9}, minItems: 1, description: "geometric packing fractions", default: [0.8, 0.8025, 0.805, 0.8075, 0.81, 0.8125, 0.815, 0.8175, 0.82, 0.8225, 0.825, 0.8275, 0.83, 0.8325, 0.835, 0.8375, 0.84]}
+          mu: {type: array, items: {type: number, minimum: 0}, minItems: 1, description: "friction coefficients (disk-disk, wall, bump alike)", default: [0.44, 0.0]}
+          seeds: {type: integer, minimum: 1, description: "seeds per (mu, phi): kernel seeds seed + seed_offset + k", default: 3}
+          sheared_mu: {type: array, items: {type: number, minimum: 0}, description: "the mu whose runs are also sheared (the others end after relaxation)", default: [0.44]}
+          calibrate_mu: {type: number, minimum: 0, description: "the mu whose sheared scan sets the calibrated reference cell (the paper's)", default: 0.44}
+          shear:
+            type: object
+            additionalProperties: false
+            description: "how the sheared runs are sheared and sampled: through revolution 2, a snapshot every 2 s"
+            default: {}
+            properties:
+              revolutions: {type: number, exclusiveMinimum: 0, description: "revolutions of shear", default: 2}
+              snapshots:
+                type: object
+                additionalProperties: false
+                description: "the snapshots measured: start, interval, count"
+                default: {}
+                properties:
+                  start: {type: number, minimum: 0, description: "s after the start of shear", default: 62.8}
+                  interval: {type: number, exclusiveMinimum: 0, description: "s between snapshots", default: 2.0}
+                  count: {type: integer, minimum: 1, description: "snapshots", default: 32}
+          criterion:
+            type: object
+            additionalProperties: false
+            description: "what a packing state must reach to be load-bearing (docs/jammed.md, the rule)"
+            default: {}
+            properties:
+              r_min: {type: number, minimum: 0, description: "r = (r' - R_in)/d_small from which a disk is outside the shear zone", default: 6.6}
+              load_fraction: {type: number, minimum: 0, maximum: 1, description: "least fraction of the disks outside the shear zone that carry load", default: 0.9}
+              z_backbone: {type: number, minimum: 0, description: "least mean contacts of those load-bearing disks (with load-bearing disks and walls)", default: 3.0}
+              load_outer: {type: number, minimum: 0, description: "least load on the outer ring, k_n sum(delta) per unit ring length (N/m)", default: 1.0e-3}
   figures:
     type: object
     additionalProperties: false
