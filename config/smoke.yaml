@@ -56,3 +56,5 @@ readings:
     seeds: 2
     shear: {revolutions: 1.5, snapshots: {start: 6.28, interval: 0.5, count: 6}}
     criterion: {r_min: 3.0}
+  preparations:
+    seeds: 1

@@ -57,3 +57,56 @@ rule jamming:
         runtime=10,
     script:
         "../scripts/jamming_scan.py"
+
+
+# The candidate preparations of Table II's 2911 disks (docs/jammed.md): the reference run with
+# each candidate's kernel keys (a preparation a 1999 code could have used), `seeds` seeds, sheared
+# and measured as the jamming scan; target `snakemake --cores 2 preparations`
+# (results/readings/preparations.{json,md}).
+rule preparation_config:
+    output:
+        "results/readings/preparations/{point}/config.json",
+    params:
+        text=preparation_config_text,
+    log:
+        "logs/readings/preparation_config/{point}.log",
+    resources:
+        mem_mb=100,
+        runtime=1,
+    script:
+        "../scripts/write_run_config.py"
+
+
+rule preparation_run:
+    input:
+        kernel=KERNEL_BIN,
+        config="results/readings/preparations/{point}/config.json",
+    output:
+        "results/readings/preparations/{point}/run.h5",
+    log:
+        "logs/readings/preparation_run/{point}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=90,
+    shell:
+        "{input.kernel} run {input.config} -o {output} > {log} 2>&1"
+
+
+rule preparations:
+    input:
+        runs=expand("results/readings/preparations/{point}/run.h5", point=PREPARATION_POINTS),
+        code=analysis_sources(),
+    output:
+        json="results/readings/preparations.json",
+        md="results/readings/preparations.md",
+    params:
+        scan=JAMMING,
+        candidates=PREPARATIONS["candidates"],
+    log:
+        "logs/readings/preparations.log",
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/preparations.py"

@@ -199,6 +199,31 @@ properties:
               load_fraction: {type: number, minimum: 0, maximum: 1, description: "least fraction of the disks outside the shear zone that carry load", default: 0.9}
               z_backbone: {type: number, minimum: 0, description: "least mean contacts of those load-bearing disks (with load-bearing disks and walls)", default: 3.0}
               load_outer: {type: number, minimum: 0, description: "least load on the outer ring, k_n sum(delta) per unit ring length (N/m)", default: 1.0e-3}
+      preparations:
+        type: object
+        additionalProperties: false
+        description: "candidate preparations of the reference cell (`snakemake preparations`, docs/jammed.md): the reference run with each candidate's kernel keys, sheared and measured as the jamming scan"
+        default: {}
+        properties:
+          seeds: {type: integer, minimum: 1, description: "seeds per candidate", default: 3}
+          candidates:
+            type: object
+            description: "name -> {description, set: {dotted kernel key: value}}; the reference run itself is the candidate with an empty set"
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [description]
+              properties:
+                description: {type: string, description: "what the candidate changes, in words", default: ""}
+                set: {type: object, description: "kernel keys (dotted paths) and their values", default: {}}
+            default:
+              literal: {description: "the paper's protocol as we read it (Table II, compression at 0.01 m/s, 2 s at rest)", set: {}}
+              static_friction_spring: {description: "Eq. 5 springs (alpha = 0.5, the paper's value) while the packing forms, Eq. 4 for the shear", set: {protocol.preparation_tangential_law: spring, contact.alpha: 0.5}}
+              static_friction_coulomb: {description: "Eq. 3 full Coulomb friction while the packing forms, Eq. 4 for the shear", set: {protocol.preparation_tangential_law: coulomb}}
+              compression_slow: {description: "the outer ring moving in ten times slower, 0.001 m/s", set: {protocol.compression_rate: 0.001}}
+              compression_stepped: {description: "compress, relax, compress: four strokes with 2 s at rest after each", set: {protocol.compression_steps: 4, protocol.compression_pause: 2.0}}
+              wheel_turning: {description: "the wheel already turning while the outer ring moves in", set: {protocol.rotate_in_preparation: true}}
+              lattice_wide: {description: "the initial lattice spacing a = 1.5 d_large, from which the paper 'found no more indication of the initial regularity'", set: {fill.lattice_spacing: 0.013485}}
   figures:
     type: object
     additionalProperties: false

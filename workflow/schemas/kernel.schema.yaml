@@ -98,6 +98,10 @@ properties:
     properties:
       compression_rate: {type: "number", exclusiveMinimum: 0.0, description: "speed at which the outer ring moves in to walls.outer.radius (couette)", x-unit: "m s-1", default: 0.01}
       relax_time: {type: "number", minimum: 0.0, description: "rings at rest after compression (couette)", x-unit: "s", default: 2.0}
+      compression_steps: {type: "integer", minimum: 1, maximum: 1000, description: "the outer ring moves in by this many equal strokes, resting protocol.compression_pause after each but the last (a stepped compression: compress, relax, compress)", default: 1, x-scene: "couette"}
+      compression_pause: {type: "number", minimum: 0.0, maximum: 1000000.0, description: "rest between two strokes of a stepped compression", x-unit: "s", default: 0.0, x-scene: "couette"}
+      rotate_in_preparation: {type: "boolean", description: "the rings turn at their omega during compression and relaxation as well (the wheel already turning while the packing forms); their angle is omega (t - shear start) throughout", default: false, x-scene: "couette"}
+      preparation_tangential_law: {enum: ["same", "none", "regularized", "coulomb", "spring"], description: "the tangential force before the shear starts (compression and relaxation), e.g. static friction (spring, k_t = contact.alpha k_n) while the packing forms and contact.tangential_law after", default: "same", x-scene: "couette"}
       shear_revolutions: {type: "number", exclusiveMinimum: 0.0, description: "length of the shear phase in revolutions of the faster ring", default: 2.0, x-exclusive-with: "protocol.shear_time", x-resolved: "omitted: protocol.shear_time carries the resolved value"}
       shear_time: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "length of the shear phase (particles: of the run)", x-unit: "s", default: null, x-absent: "shear_revolutions / (|omega| / 2 pi) of the faster ring", x-exclusive-with: "protocol.shear_revolutions"}
   numerics:

@@ -113,7 +113,7 @@ CheckpointShape checkpoint_shape(const World& w, std::size_t integrator_state, l
   CheckpointShape s;
   s.disks = w.d.n;
   s.bumps = w.b.n;
-  s.history = has_history(w.cfg.laws);
+  s.history = needs_history(w.cfg);
   s.contacts = w.cfg.write_contacts;
   s.integrator_state = integrator_state;
   s.max_step = max_step;

@@ -26,6 +26,14 @@ std::string fmt(double x) {
 
 double small_diameter(const Config& c) { return c.species.front().diameter; }
 
+LawChoice preparation_laws(const Config& c) {
+  LawChoice l = c.laws;
+  if (c.prep_tangential > 0) l.tangential = c.prep_tangential - 1;
+  return l;
+}
+
+bool needs_history(const Config& c) { return has_history(c.laws) || has_history(preparation_laws(c)); }
+
 double mass_of(const Config& c, int species, double radius) {
   if (c.mass_model == MassModel::Weight) return c.species.at(species).weight / c.gravity;
   return c.density * c.height * M_PI * radius * radius;
@@ -46,6 +54,8 @@ static void check_relations(Config& c) {
   scene_of(c).check(c);
   c.law.k_t = c.alpha * c.law.k_n;
   if (const std::string why = tangential_check(c.laws, c.law); !why.empty()) throw ConfigError(why);
+  if (const std::string why = tangential_check(preparation_laws(c), c.law); c.prep_tangential > 0 && !why.empty())
+    fail("protocol.preparation_tangential_law", why);
   double dmax = 0;
   for (const auto& s : c.species) dmax = std::max(dmax, s.diameter);
   if (c.lattice_spacing < dmax * (1 - 1e-12))
@@ -146,7 +156,7 @@ static void derive(Config& c) {
   c.derived["gamma_n"] = c.law.gamma_n;
   if (c.e_n_requested > 0) c.derived["gamma_n_from_e_n"] = c.e_n_requested;
   // k_t is the spring's, the one tangential law with history (its elongation).
-  c.derived["k_t"] = has_history(c.laws) ? c.law.k_t : 0.0;
+  c.derived["k_t"] = needs_history(c) ? c.law.k_t : 0.0;
   c.derived["dt"] = c.dt;
   c.derived["tc_over_dt"] = c.tc_over_dt;
   c.derived["tc_over_dt_pair"] = tc_pair;

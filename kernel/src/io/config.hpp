@@ -56,6 +56,10 @@ struct Config {
   std::string phi_definition = "paper";
 
   double compression_rate = 0.01, relax_time = 2.0;
+  int compression_steps = 1;        // strokes of the outer ring, with compression_pause after each but the last
+  double compression_pause = 0.0;   // s
+  bool rotate_in_preparation = false;  // the rings turn during compression and relaxation too
+  std::size_t prep_tangential = 0;  // 0: contact.tangential_law; k: TangentialLaws[k - 1] before the shear
   double shear_time = 0;       // resolved from revolutions if not given
   double shear_revolutions = 2;
 
@@ -88,6 +92,10 @@ Config parse_config(const nlohmann::json& j);
 Config load_config(const std::string& path);
 
 double small_diameter(const Config& c);
+// The contact law before the shear starts (protocol.preparation_tangential_law), and whether
+// any law of the run keeps a spring elongation per contact.
+LawChoice preparation_laws(const Config& c);
+bool needs_history(const Config& c);
 double mass_of(const Config& c, int species, double radius);
 
 }  // namespace shearcell

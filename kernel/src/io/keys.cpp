@@ -26,6 +26,13 @@ std::vector<KeyChoice> choices_of(List list) {
   return out;
 }
 
+// A preparation law: the run's own, or one of the tangential laws.
+std::vector<KeyChoice> preparation_choices() {
+  std::vector<KeyChoice> out = {{"same", "contact.tangential_law throughout"}};
+  for (const KeyChoice& k : choices_of(TangentialLaws{})) out.push_back(k);
+  return out;
+}
+
 // A per-scene default, for the docs: "couette: true, particles: false".
 template <class F>
 std::string per_scene(F f) {
@@ -204,6 +211,18 @@ std::vector<Key> make_table() {
           .doc("speed at which the outer ring moves in to walls.outer.radius (couette)"),
       number("protocol.relax_time", FIELD(c.relax_time)).unit("s").def(2.0).ge(0)
           .doc("rings at rest after compression (couette)"),
+      integer("protocol.compression_steps", FIELD(c.compression_steps)).def(1).ge(1).le(1000).scene("couette")
+          .doc("the outer ring moves in by this many equal strokes, resting protocol.compression_pause after each "
+               "but the last (a stepped compression: compress, relax, compress)"),
+      number("protocol.compression_pause", FIELD(c.compression_pause)).unit("s").def(0.0).ge(0).le(1e6)
+          .scene("couette").doc("rest between two strokes of a stepped compression"),
+      boolean("protocol.rotate_in_preparation", FIELD(c.rotate_in_preparation)).def(false).scene("couette")
+          .doc("the rings turn at their omega during compression and relaxation as well (the wheel already "
+               "turning while the packing forms); their angle is omega (t - shear start) throughout"),
+      choice("protocol.preparation_tangential_law", preparation_choices(), FIELD(c.prep_tangential)).def("same")
+          .scene("couette")
+          .doc("the tangential force before the shear starts (compression and relaxation), e.g. static friction "
+               "(spring, k_t = contact.alpha k_n) while the packing forms and contact.tangential_law after"),
       number("protocol.shear_revolutions", FIELD(c.shear_revolutions)).def(2.0).gt(0).omit()
           .doc("length of the shear phase in revolutions of the faster ring"),
       number("protocol.shear_time", FIELD(c.shear_time)).unit("s").gt(0)

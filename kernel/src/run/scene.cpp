@@ -42,9 +42,32 @@ void move_rings(World& w, const Schedule& s, double t) {
   const bool was_moving_in = in.omega != 0 || in.radial_speed != 0;
   const bool was_moving_out = out.omega != 0 || out.radial_speed != 0;
   if (t < s.compression_end) {
-    out.radius = s.fill_radius - c.compression_rate * t;
-    out.radial_speed = -c.compression_rate;
+    if (c.compression_steps == 1) {
+      out.radius = s.fill_radius - c.compression_rate * t;
+      out.radial_speed = -c.compression_rate;
+    } else {
+      // strokes of equal length, each followed by a rest of compression_pause but the last
+      const double stroke = (s.fill_radius - c.outer.radius) / (c.compression_rate * c.compression_steps);
+      const double cycle = stroke + c.compression_pause;
+      const double k = std::min(std::floor(t / cycle), static_cast<double>(c.compression_steps - 1));
+      const double in_stroke = std::min(t - k * cycle, stroke);
+      out.radius = s.fill_radius - c.compression_rate * (k * stroke + in_stroke);
+      out.radial_speed = t - k * cycle < stroke ? -c.compression_rate : 0.0;
+    }
     in.omega = out.omega = 0;
+    if (c.rotate_in_preparation) {
+      in.omega = c.inner.omega;
+      out.omega = c.outer.omega;
+      in.angle = c.inner.omega * (t - s.shear_start);
+      out.angle = c.outer.omega * (t - s.shear_start);
+    }
+  } else if (c.rotate_in_preparation) {
+    out.radius = c.outer.radius;
+    out.radial_speed = 0;
+    in.omega = c.inner.omega;
+    out.omega = c.outer.omega;
+    in.angle = c.inner.omega * (t - s.shear_start);
+    out.angle = c.outer.omega * (t - s.shear_start);
   } else {
     out.radius = c.outer.radius;
     out.radial_speed = 0;

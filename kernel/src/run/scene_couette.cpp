@@ -139,7 +139,7 @@ Schedule CouetteScene::build(World& w) const {
     set_mass(w, i, mass_of(c, sp, w.d.radius[i]));
   }
   s.fill_radius = rfill;
-  s.compression_end = (rfill - c.outer.radius) / c.compression_rate;
+  s.compression_end = (rfill - c.outer.radius) / c.compression_rate + (c.compression_steps - 1) * c.compression_pause;
   s.shear_start = s.compression_end + c.relax_time;
   s.end = s.shear_start + c.shear_time;
   finish_world(w, s);

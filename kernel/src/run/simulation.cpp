@@ -66,7 +66,7 @@ Simulation::Simulation(Config c) {
   for (double r : w_.b.radius) rmax = std::max(rmax, r);
   const double extent = w_.scene->extent(w_, s_);
   w_.search.setup(w_.d.n, w_.b.n, extent, rmax, w_.cfg.skin, w_.cfg.near_skin,
-                  has_history(w_.cfg.laws), w_.cfg.walls_enabled);
+                  needs_history(w_.cfg), w_.cfg.walls_enabled);
   w_.search.reserve(w_.table);
   stepper_ = make_stepper(w_.cfg);
   out_.n = w_.d.n;

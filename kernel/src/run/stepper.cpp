@@ -70,7 +70,7 @@ double max_step_motion(const World& w) { return 0.5 * w.cfg.max_overlap_fraction
 template <class L>
 class StepperImpl final : public Stepper {
  public:
-  explicit StepperImpl(std::unique_ptr<Integrator> integ) : integ_(std::move(integ)) {}
+  explicit StepperImpl(std::shared_ptr<Integrator> integ) : integ_(std::move(integ)) {}
 
   void init(World& w, const Schedule& s) override {
     const FlushSubnormals ftz;
@@ -132,22 +132,63 @@ class StepperImpl final : public Stepper {
     for (std::size_t i = 0; i < d.n; ++i) s += (d.x[i] + d.y[i]) + (d.vx[i] + d.vy[i]) + d.w[i];
     if (!std::isfinite(s) || w.search.max_step_motion() > max_step_motion(w)) unstable(w);
   }
-  std::unique_ptr<Integrator> integ_;
+  std::shared_ptr<Integrator> integ_;
 };
 
-}  // namespace
+// Two force passes over one integrator: the preparation law (protocol.preparation_tangential_law)
+// until the shear starts, the run's law from then on. The time loop already ends its batches at
+// the start of shear; steps() splits a batch that would cross it all the same.
+class PhasedStepper final : public Stepper {
+ public:
+  PhasedStepper(std::unique_ptr<Stepper> prep, std::unique_ptr<Stepper> main)
+      : prep_(std::move(prep)), main_(std::move(main)) {}
+  void init(World& w, const Schedule& s) override { at(w, s).init(w, s); }
+  void steps(World& w, const Schedule& s, long n) override {
+    const long to_shear = shear_step(w, s) - w.step;
+    if (to_shear > 0 && to_shear < n) {
+      prep_->steps(w, s, to_shear);
+      n -= to_shear;
+    }
+    at(w, s).steps(w, s, n);
+  }
+  void begin_recorded(World& w, const Schedule& s, Recorder& rec) override {
+    active_ = &at(w, s);
+    active_->begin_recorded(w, s, rec);
+  }
+  void finish_recorded(World& w) override { active_->finish_recorded(w); }
+  double out_vx(const World& w, std::size_t i) const override { return main_->out_vx(w, i); }
+  double out_vy(const World& w, std::size_t i) const override { return main_->out_vy(w, i); }
+  double out_w(const World& w, std::size_t i) const override { return main_->out_w(w, i); }
+  std::vector<double> integrator_state() const override { return main_->integrator_state(); }
+  void restore_integrator(const std::vector<double>& s) override { main_->restore_integrator(s); }
 
-// One force pass per law of the three lists (model/laws/laws.hpp), chosen here once.
-std::unique_ptr<Stepper> make_stepper(const Config& c) {
-  const LawChoice& l = c.laws;
+ private:
+  static long shear_step(const World& w, const Schedule& s) { return std::lround(s.shear_start / w.dt); }
+  Stepper& at(const World& w, const Schedule& s) { return w.step < shear_step(w, s) ? *prep_ : *main_; }
+  std::unique_ptr<Stepper> prep_, main_;
+  Stepper* active_ = nullptr;
+};
+
+// The force pass of one law, over the given integrator.
+std::unique_ptr<Stepper> stepper_for(const LawChoice& l, const std::shared_ptr<Integrator>& integ) {
   return visit_type(ElasticLaws{}, l.elastic, [&](auto e) {
     return visit_type(DampingLaws{}, l.damping, [&](auto d) {
       return visit_type(TangentialLaws{}, l.tangential, [&](auto t) -> std::unique_ptr<Stepper> {
         using L = Law<typename decltype(e)::type, typename decltype(d)::type, typename decltype(t)::type>;
-        return std::make_unique<StepperImpl<L>>(make_integrator(c.integrator));
+        return std::make_unique<StepperImpl<L>>(integ);
       });
     });
   });
+}
+
+}  // namespace
+
+// One force pass per law of the three lists (model/laws/laws.hpp), chosen here once; two
+// when the preparation has a law of its own.
+std::unique_ptr<Stepper> make_stepper(const Config& c) {
+  std::shared_ptr<Integrator> integ = make_integrator(c.integrator);
+  if (c.prep_tangential == 0) return stepper_for(c.laws, integ);
+  return std::make_unique<PhasedStepper>(stepper_for(preparation_laws(c), integ), stepper_for(c.laws, integ));
 }
 
 }  // namespace shearcell
