@@ -43,10 +43,12 @@ add_library(shearcell_core STATIC
   kernel/src/run/scene_particles.cpp
   kernel/src/run/stepper.cpp
   kernel/src/run/simulation.cpp
+  kernel/src/run/interrupt.cpp
   kernel/src/io/h5md_writer.cpp
   kernel/src/io/lammps_export.cpp
   kernel/src/io/checkpoint.cpp
   kernel/src/io/os_file.cpp
+  kernel/src/io/output_path.cpp
   kernel/src/io/result_file.cpp
   kernel/src/io/sha256.cpp
   kernel/src/run/bench.cpp
@@ -64,6 +66,16 @@ endif()
 
 add_executable(shearcell kernel/src/run/main.cpp)
 target_link_libraries(shearcell PRIVATE shearcell_core)
+# `shearcell --version` names the build: its type and the options that change its code
+set(SHEARCELL_BUILD "${CMAKE_BUILD_TYPE}")
+if(SHEARCELL_SANITIZE OR SHEARCELL_FUZZ)
+  string(APPEND SHEARCELL_BUILD ", ASan+UBSan")
+endif()
+if(SHEARCELL_OPENMP AND NOT SHEARCELL_SANITIZE AND NOT SHEARCELL_FUZZ)
+  string(APPEND SHEARCELL_BUILD ", OpenMP")
+endif()
+string(APPEND SHEARCELL_BUILD ", ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+target_compile_definitions(shearcell PRIVATE SHEARCELL_BUILD="${SHEARCELL_BUILD}")
 
 if(SHEARCELL_FUZZ)
   add_subdirectory(kernel/fuzz)

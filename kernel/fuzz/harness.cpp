@@ -44,6 +44,27 @@ void config_one(const std::uint8_t* data, std::size_t size) {
     throw std::logic_error(std::string("a validated config's resolved form is refused: ") + e.what());
   }
   if (again.resolved != c.resolved) throw std::logic_error("the resolved config does not resolve to itself");
+  // validate's output (the resolved keys and `derived`) is a config too
+  nlohmann::json printed = c.resolved;
+  printed["derived"] = c.derived;
+  try {
+    parse_config(printed);
+  } catch (const ConfigError& e) {
+    throw std::logic_error(std::string("validate's output is refused: ") + e.what());
+  }
+  // every derived integer in range: a run of these sizes can be stored and stepped
+  const double steps = c.derived.at("steps").get<double>(), disks = c.derived.at("n_disks").get<double>();
+  if (!(steps >= 1 && steps <= 9007199254740992.0)) throw std::logic_error("derived.steps out of range: " + std::to_string(steps));
+  if (!(disks >= 1 && disks < 1e9)) throw std::logic_error("derived.n_disks out of range: " + std::to_string(disks));
+  // and the scene builds in bounded time (libFuzzer's -timeout is the bound) for cells small
+  // enough to hold in the fuzzer's memory
+  if (disks <= 20000 && c.snap_count <= 1000) {
+    try {
+      Simulation sim(c);
+      (void)sim;
+    } catch (const ConfigError&) {
+    }
+  }
 }
 
 void checkpoint_one(const std::uint8_t* data, std::size_t size) {

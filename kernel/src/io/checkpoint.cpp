@@ -474,8 +474,7 @@ std::string check_checkpoint_digests(const std::string& state) {
 }
 
 bool looks_like_checkpoint(const std::string& path) {
-  struct stat st;
-  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return false;
+  if (!regular_file_problem(path).empty()) return false;
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return false;
   char m[sizeof kMagic];

@@ -22,6 +22,40 @@ std::string fmt(double x) {
   return o.str();
 }
 
+constexpr double kMaxBumps = 1.0e7;      // per ring
+// Steps a run may take: step * dt is then exact to the last bit of the time (2^53).
+constexpr double kMaxSteps = 9007199254740992.0;
+// Cells of the neighbour grid: two int32 arrays of this length (~1 GiB).
+constexpr double kMaxGridCells = 134217728.0;  // 2^27
+
+// The step count, the snapshot buffer and the neighbour grid a run will need, from its
+// schedule: each a number the kernel stores as an integer, refused here (naming the keys it
+// comes from) rather than overflowing in the time loop.
+void check_run_size(Config& c, const Schedule& s) {
+  const double steps = std::ceil(s.end / c.dt);
+  if (!(steps <= kMaxSteps))
+    throw ConfigError("numerics.dt: the run lasts " + fmt(s.end) + " s (protocol.* and the fill) and dt = " + fmt(c.dt) +
+                      " s (from contact.k_n, the masses and numerics.tc_over_dt, or given): " + fmt(steps) +
+                      " steps, more than 2^53; make dt larger or the run shorter");
+  double n = 0, rmax = 0;
+  for (const auto& sp : c.species) rmax = std::max(rmax, sp.diameter / 2);
+  for (const auto& p : c.particles) rmax = std::max(rmax, p.radius);
+  rmax = std::max({rmax, c.inner.bump_radius, c.outer.bump_radius});
+  n = c.derived.value("n_disks", 0.0);
+  // positions, velocities, spins: five doubles per disk and snapshot, held until the file is written
+  const double bytes = 40.0 * n * c.snap_count;
+  if (!(bytes <= std::ldexp(1.0, 48)))
+    throw ConfigError("output.snapshots.count: " + std::to_string(c.snap_count) + " snapshots of " + fmt(n) +
+                      " disks would take " + fmt(bytes / std::ldexp(1.0, 30)) + " GiB");
+  const double cells = std::pow(std::ceil(2 * s.extent / (2 * rmax + c.skin)), 2);
+  if (!(cells <= kMaxGridCells))
+    throw ConfigError(std::string(c.particles.empty() ? "walls.outer.radius" : "particles[].position") +
+                      ": the region the disks can reach is " + fmt(2 * s.extent) + " m across, " + fmt(cells) +
+                      " neighbour cells of " + fmt(2 * rmax + c.skin) + " m, more than " + fmt(kMaxGridCells));
+  c.derived["steps"] = static_cast<std::int64_t>(steps);
+  c.derived["shear_start"] = s.shear_start;
+}
+
 }  // namespace
 
 double small_diameter(const Config& c) { return c.species.front().diameter; }
@@ -46,6 +80,11 @@ static void check_relations(Config& c) {
   auto fail = [](const std::string& key, const std::string& why) { throw ConfigError(key + ": " + why); };
   for (const auto& [name, r] : {std::pair<const char*, const RingConfig&>{"walls.inner", c.inner}, {"walls.outer", c.outer}}) {
     if (r.bump_radius > 0 && r.bump_spacing < 1e-9) fail(std::string(name) + ".bump_spacing", "too small");
+    // as many bumps as the spacing fits around the ring (model/walls.cpp), at most kMaxBumps
+    const double bumps = 2 * M_PI * (r.radius + r.bump_offset) / r.bump_spacing;
+    if (r.bump_radius > 0 && !(bumps <= kMaxBumps))
+      fail(std::string(name) + ".bump_spacing", fmt(r.bump_spacing) + " m puts " + fmt(bumps) + " bumps on the ring, more than " +
+                                                   fmt(kMaxBumps));
     if (std::abs(r.bump_offset) > r.bump_radius)
       fail(std::string(name) + ".bump_offset", "must lie within +-bump_radius, got " + fmt(r.bump_offset));
   }
@@ -73,12 +112,53 @@ static void check_relations(Config& c) {
                                    ": the near list is selected from the table");
 }
 
+// Equal JSON, numbers to 1e-12 relative: a resolved config gives dt where the original gave
+// tc_over_dt, so a value derived back from dt may differ in its last bit.
+static bool about_equal(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.is_number() && b.is_number()) {
+    const double x = a.get<double>(), y = b.get<double>();
+    return x == y || std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y));
+  }
+  if (a.type() != b.type() || a.size() != b.size()) return false;
+  if (a.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (!b.contains(it.key()) || !about_equal(*it, b.at(it.key()))) return false;
+    return true;
+  }
+  if (a.is_array()) {
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!about_equal(a[i], b[i])) return false;
+    return true;
+  }
+  return a == b;
+}
+
+// A config may carry the `derived` object `validate` prints beside the resolved keys (so that
+// its output is a config again); what it shares with this config's derived values must agree.
+// (Keys that record how the original was written, gamma_n_from_e_n or phi_requested, are not
+// derived again from its resolved form.)
+static bool derived_agrees(const nlohmann::json& given, const nlohmann::json& ours) {
+  if (!given.is_object()) return false;
+  for (auto it = given.begin(); it != given.end(); ++it)
+    if (ours.contains(it.key()) && !about_equal(*it, ours.at(it.key()))) return false;
+  return true;
+}
 Config parse_config(const nlohmann::json& j) {
   Config c;
-  read_keys(j, c);
+  const bool has_derived = j.is_object() && j.contains("derived");
+  if (has_derived) {
+    nlohmann::json rest = j;
+    rest.erase("derived");
+    read_keys(rest, c);
+  } else {
+    read_keys(j, c);
+  }
   check_relations(c);
   derive(c);
   c.resolved = keys_to_json(c);
+  if (has_derived && !derived_agrees(j.at("derived"), c.derived))
+    throw ConfigError("derived: not what this config derives (it is `shearcell validate`'s output for another config): "
+                      "remove it, or validate again");
   return c;
 }
 
@@ -157,6 +237,7 @@ static void derive(Config& c) {
   if (c.e_n_requested > 0) c.derived["gamma_n_from_e_n"] = c.e_n_requested;
   // k_t is the spring's, the one tangential law with history (its elongation).
   c.derived["k_t"] = needs_history(c) ? c.law.k_t : 0.0;
+  check_run_size(c, scene.plan(c));
   c.derived["dt"] = c.dt;
   c.derived["tc_over_dt"] = c.tc_over_dt;
   c.derived["tc_over_dt_pair"] = tc_pair;

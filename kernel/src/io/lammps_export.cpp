@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/os_file.hpp"
+
 namespace shearcell {
 
 namespace {
@@ -32,6 +34,7 @@ class Reader {
  public:
   explicit Reader(const std::string& path) : path_(path), f_(-1, H5Fclose) {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    if (const std::string why = regular_file_problem(path); !why.empty()) throw std::runtime_error(path + ": " + why);
     f_.id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (f_.id < 0) throw std::runtime_error(path + ": not an HDF5 file (or cannot be opened)");
   }

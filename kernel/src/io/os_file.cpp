@@ -62,11 +62,33 @@ void OutFile::close() {
   if (::close(fd) != 0 && errno != EINTR) fail("cannot close", errno);
 }
 
+int open_for_reading(const std::string& path) {
+  int fd;
+  do fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  while (fd < 0 && errno == EINTR);
+  if (fd >= 0) {
+    // back to blocking reads (a regular file ignores the flag; anything else is refused by the caller)
+    const int fl = ::fcntl(fd, F_GETFL);
+    if (fl >= 0) ::fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+  }
+  return fd;
+}
+
+std::string regular_file_problem(const std::string& path) {
+  const int fd = open_for_reading(path);
+  if (fd < 0) return os_reason(errno);
+  struct stat st;
+  const int rc = ::fstat(fd, &st);
+  const int err = errno;
+  ::close(fd);
+  if (rc != 0) return os_reason(err);
+  if (S_ISREG(st.st_mode)) return "";
+  return S_ISDIR(st.st_mode) ? "is a directory" : "not a regular file";
+}
+
 bool read_file(const std::string& path, std::string& out, std::string& why, std::uint64_t max_bytes) {
   out.clear();
-  int fd;
-  do fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  while (fd < 0 && errno == EINTR);
+  const int fd = open_for_reading(path);
   if (fd < 0) {
     why = os_reason(errno);
     return false;

@@ -45,6 +45,14 @@ class OutFile {
 // The OS reason for errno e, e.g. "No space left on device".
 std::string os_reason(int e);
 
+// open(2) for reading that cannot block: a FIFO without a writer, or a device, opens at once
+// (O_NONBLOCK, then cleared) so that the caller's fstat can refuse it. -1 with errno set.
+int open_for_reading(const std::string& path);
+
+// "" when path is a regular file that can be opened for reading; else the reason ("is a
+// directory", "not a regular file", the OS reason). Never blocks.
+std::string regular_file_problem(const std::string& path);
+
 // Reads a whole regular file into out. Returns false with why set (the OS reason, "is a
 // directory", "larger than N bytes") when it cannot.
 bool read_file(const std::string& path, std::string& out, std::string& why, std::uint64_t max_bytes);

@@ -65,7 +65,7 @@ void write_sealed_result(const std::string& path, const std::string& image) {
 }
 
 std::string check_result(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = open_for_reading(path);
   if (fd < 0) return "cannot open: " + os_reason(errno);
   struct Closer {
     int fd;

@@ -1,4 +1,6 @@
 // shearcell command line: run, validate, verify, bench, export, schema.
+#include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <algorithm>
 #include <cstdio>
@@ -13,9 +15,11 @@
 #include "io/json_reader.hpp"
 #include "io/keys.hpp"
 #include "io/os_file.hpp"
+#include "io/output_path.hpp"
 #include "io/result_file.hpp"
 #include "io/lammps_export.hpp"
 #include "run/bench.hpp"
+#include "run/interrupt.hpp"
 #include "run/transplant.hpp"
 #include "run/simulation.hpp"
 
@@ -23,37 +27,92 @@ using namespace shearcell;
 
 namespace {
 
-const char* kUsage = R"(shearcell - 2-D shear cell DEM (Schoellmann, PRE 59, 889 (1999))
+// The usage of each subcommand: `shearcell CMD --help` prints its own, `shearcell --help` all.
+struct Usage {
+  const char* cmd;
+  const char* text;
+};
+const Usage kUsages[] = {
+    {"run", R"(shearcell run CONFIG.json -o OUT.h5 [--resume | --resume-or-start] [--quiet] [--stop-at T]
+  Runs one simulation. OUT.h5 (H5MD, docs/data-format.md) is written only when the run is
+  complete; the run checkpoints to OUT.h5.ckpt every output.checkpoint_interval simulated
+  seconds and on SIGINT/SIGTERM (exit 130); --resume continues from the checkpoint, refusing a
+  missing, damaged or foreign one; --resume-or-start resumes when the checkpoint is good and
+  otherwise says why and starts afresh. --stop-at T acts as an interruption at simulated time T
+  (for tests). OUT.h5 must be a regular file or not exist, not CONFIG.json itself, in a
+  writable directory: checked before any step.
+)"},
+    {"validate", R"(shearcell validate CONFIG.json
+  Prints the resolved config (every default filled in) and `derived` (t_c and e_n of each
+  contact pair, dt, the step count, ...); the output is itself a valid config.
+)"},
+    {"verify", R"(shearcell verify FILE...
+  Checks each result (OUT.h5) or checkpoint (OUT.h5.ckpt) against its SHA-256: exit 0 when
+  every file is complete and undamaged, else 4, naming each bad file.
+)"},
+    {"bench", R"(shearcell bench [--case NAME[,NAME...]|all] [--list] [--steps N] [--repeat K] [--warm T]
+                [--config CONFIG.json | --state RUN.h5 [--frame N]]
+  Times --steps steps of each named case (--list names them; default: sheared) on one thread
+  (two-threads: two) after preparing the reference cell (or from snapshot N of RUN.h5 with
+  --state), --repeat times round-robin, and prints ns per particle-step (thread CPU time; wall
+  time for two-threads).
+)"},
+    {"schema", R"(shearcell schema [--yaml | --json | --markdown]
+  The config keys: the workflow's JSON Schema (YAML, the default, or JSON) or docs/config.md's
+  tables.
+)"},
+    {"export", R"(shearcell export RUN.h5 [--frame N|all] [--lammps DATA] [--dump DUMP] [--forces FILE [--set KEY=VALUE]...]
+  Writes snapshot N of RUN.h5 (0-based, negative from the end; default -1, the last) as a
+  LAMMPS data file (atom_style sphere, 2-D: disks, then the bumps of the inner and outer ring
+  as atoms) and/or a LAMMPS text dump (--frame all: every snapshot); --forces writes the
+  kernel's force and torque on each disk in that state (id fx fy tz), with the run's config
+  changed by --set (e.g. --set contact.normal_law=\"clamp\"). Each output is written whole
+  or not at all, and is checked as run's -o is before anything is read.
+)"},
+};
 
-usage:
-  shearcell run CONFIG.json -o OUT.h5 [--resume | --resume-or-start] [--quiet] [--stop-at T]
-  shearcell validate CONFIG.json      print the resolved config and derived t_c, e_n
-  shearcell verify FILE...            check each result (OUT.h5) or checkpoint (OUT.h5.ckpt)
-                                      against its SHA-256
-  shearcell bench [--case NAME[,NAME...]|all] [--list] [--steps N] [--repeat K] [--warm T]
-                  [--config CONFIG.json | --state RUN.h5 [--frame N]]
-  shearcell schema [--yaml | --json | --markdown]   the config keys (default --yaml)
-  shearcell export RUN.h5 [--frame N|all] [--lammps DATA] [--dump DUMP] [--forces FILE [--set KEY=VALUE]...]
-  shearcell --version | --help
+const char* kUsageHead = "shearcell - 2-D shear cell DEM (Schoellmann, PRE 59, 889 (1999))\n\nusage:\n";
+const char* kUsageTail = R"(  shearcell --version | --help
 
-run writes OUT.h5 (H5MD, docs/data-format.md) only when the run is complete; it
-checkpoints to OUT.h5.ckpt every output.checkpoint_interval simulated seconds and on
-SIGINT/SIGTERM; --resume continues from the checkpoint, refusing a missing, damaged or
-foreign one; --resume-or-start resumes when the checkpoint is good and otherwise says why and
-starts afresh. --stop-at T acts as an interruption at simulated time T (for tests).
-bench times --steps steps of each named case (--list names them; default: sheared) on
-one thread (two-threads: two) after preparing the reference cell (or from snapshot N of
-RUN.h5 with --state), --repeat times round-robin, and prints ns per particle-step (thread CPU
-time; wall time for two-threads).
-export writes snapshot N of RUN.h5 (0-based, negative from the end; default -1, the last)
-as a LAMMPS data file (atom_style sphere, 2-D: disks, then the bumps of the inner and
-outer ring as atoms) and/or a LAMMPS text dump (--frame all: every snapshot); --forces
-writes the kernel's force and torque on each disk in that state (id fx fy tz), with the
-run's config changed by --set (e.g. --set contact.normal_law=\"clamp\").
 Exit codes: 0 ok, 1 internal error, 2 invalid input, 3 unstable run, 4 damaged file
 (verify; a damaged checkpoint at --resume), 5 write failed (disk full, ...), 130 interrupted.
 Config keys: docs/config.md.
 )";
+
+std::string usage_all() {
+  std::string out = kUsageHead;
+  for (const Usage& u : kUsages) out += std::string("  ") + u.text + "\n";
+  return out + kUsageTail;
+}
+
+bool wants_help(const std::vector<std::string>& a) {
+  return std::find(a.begin(), a.end(), "--help") != a.end() || std::find(a.begin(), a.end(), "-h") != a.end();
+}
+
+int print_help(const std::string& cmd) {
+  for (const Usage& u : kUsages)
+    if (cmd == u.cmd) std::cout << "usage: " << u.text;
+  return 0;
+}
+
+// A numeric option's value: all of it a number, or the option is refused by name.
+double number_arg(const std::string& option, const std::string& v) {
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || end != v.c_str() + v.size() || errno == ERANGE || !std::isfinite(x))
+    throw ConfigError(option + ": expected a number, got '" + v + "'");
+  return x;
+}
+
+long integer_arg(const std::string& option, const std::string& v) {
+  char* end = nullptr;
+  errno = 0;
+  const long x = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || end != v.c_str() + v.size() || errno == ERANGE)
+    throw ConfigError(option + ": expected an integer, got '" + v + "'");
+  return x;
+}
 
 // The config file, read and checked; every error names the file.
 Config load(const std::string& path) {
@@ -71,6 +130,7 @@ int usage_error(const std::string& m) {
 }
 
 int cmd_run(const std::vector<std::string>& a) {
+  if (wants_help(a)) return print_help("run");
   std::string config, out;
   RunOptions o;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -78,13 +138,15 @@ int cmd_run(const std::vector<std::string>& a) {
     else if (a[i] == "--resume") o.resume = true;
     else if (a[i] == "--resume-or-start") o.resume = o.or_start = true;
     else if (a[i] == "--quiet") o.progress = false;
-    else if (a[i] == "--stop-at" && i + 1 < a.size()) o.stop_at = std::atof(a[++i].c_str());
+    else if (a[i] == "--stop-at" && i + 1 < a.size()) o.stop_at = number_arg("--stop-at", a[++i]);
     else if (config.empty() && a[i][0] != '-') config = a[i];
     else return usage_error("run: unexpected argument '" + a[i] + "'");
   }
   if (config.empty()) return usage_error("run: missing CONFIG.json");
   if (out.empty()) return usage_error("run: missing -o OUT.h5");
   o.out_path = out;
+  check_output_path(out, {config}, "-o", {".partial", ".ckpt", ".ckpt.data", ".ckpt.tmp"});
+  install_interrupt_handlers();  // a signal while the scene is built ends the run with 130 too
   Simulation sim(load(config));
   try {
     return sim.run(o);
@@ -97,6 +159,7 @@ int cmd_run(const std::vector<std::string>& a) {
 }
 
 int cmd_validate(const std::vector<std::string>& a) {
+  if (wants_help(a)) return print_help("validate");
   if (a.size() != 1) return usage_error("validate: expected one CONFIG.json");
   const Config c = load(a[0]);
   nlohmann::json j = c.resolved;
@@ -107,6 +170,7 @@ int cmd_validate(const std::vector<std::string>& a) {
 
 // The key table as the workflow's JSON Schema (YAML or JSON) or docs/config.md's tables.
 int cmd_schema(const std::vector<std::string>& a) {
+  if (wants_help(a)) return print_help("schema");
   const std::string f = a.empty() ? "--yaml" : a[0];
   if (a.size() > 1) return usage_error("schema: expected at most one of --yaml, --json, --markdown");
   if (f == "--yaml") std::cout << keys_schema_yaml();
@@ -129,6 +193,7 @@ std::vector<std::string> split_names(const std::string& s) {
 
 // Exit 0 when every file is a complete, undamaged result; else 4, naming each bad file.
 int cmd_verify(const std::vector<std::string>& a) {
+  if (wants_help(a)) return print_help("verify");
   if (a.empty()) return usage_error("verify: expected FILE.h5...");
   int rc = kOk;
   for (const std::string& f : a) {
@@ -144,15 +209,16 @@ int cmd_verify(const std::vector<std::string>& a) {
 }
 
 int cmd_bench(const std::vector<std::string>& a) {
+  if (wants_help(a)) return print_help("bench");
   BenchOptions o;
   std::string which = "sheared";
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i] == "--steps" && i + 1 < a.size()) o.steps = std::atol(a[++i].c_str());
-    else if (a[i] == "--warm" && i + 1 < a.size()) o.warm = std::atof(a[++i].c_str());
-    else if (a[i] == "--repeat" && i + 1 < a.size()) o.repeat = std::atoi(a[++i].c_str());
+    if (a[i] == "--steps" && i + 1 < a.size()) o.steps = integer_arg("--steps", a[++i]);
+    else if (a[i] == "--warm" && i + 1 < a.size()) o.warm = number_arg("--warm", a[++i]);
+    else if (a[i] == "--repeat" && i + 1 < a.size()) o.repeat = static_cast<int>(std::clamp(integer_arg("--repeat", a[++i]), -1L, 1000000L));
     else if (a[i] == "--case" && i + 1 < a.size()) which = a[++i];
     else if (a[i] == "--state" && i + 1 < a.size()) o.state_path = a[++i];
-    else if (a[i] == "--frame" && i + 1 < a.size()) o.state_frame = std::atol(a[++i].c_str());
+    else if (a[i] == "--frame" && i + 1 < a.size()) o.state_frame = integer_arg("--frame", a[++i]);
     else if (a[i] == "--list") {
       for (const BenchCase& c : bench_cases()) std::printf("%-20s %s\n", c.name.c_str(), c.what.c_str());
       return kOk;
@@ -216,6 +282,7 @@ nlohmann::json set_patch(const std::string& kv) {
 }
 
 int cmd_export(const std::vector<std::string>& a) {
+  if (wants_help(a)) return print_help("export");
   std::string in, data, dump, forces, frame_arg = "-1";
   nlohmann::json patch = nlohmann::json::object();
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -234,16 +301,37 @@ int cmd_export(const std::vector<std::string>& a) {
   const long frame = all ? 0 : std::strtol(frame_arg.c_str(), &end, 10);
   if (!all && (end == frame_arg.c_str() || *end != '\0')) return usage_error("export: --frame takes an integer or 'all'");
   if (all && (!data.empty() || !forces.empty())) return usage_error("export: --frame all is for --dump only");
+  // each output written as OUT.partial and renamed when whole; checked before anything is read
+  std::vector<std::pair<std::string, std::string>> outs;
+  for (const auto& [option, path] : {std::pair<const char*, std::string&>{"--lammps", data}, {"--dump", dump}, {"--forces", forces}}) {
+    if (path.empty()) continue;
+    std::vector<std::string> others = {in};
+    for (const auto& o : outs) others.push_back(o.second);
+    check_output_path(path, others, option);
+    for (const auto& o : outs)
+      if (o.second == path) return usage_error(std::string("export: ") + option + " and " + o.first + " name the same file");
+    outs.emplace_back(option, path);
+  }
+  const auto partial = [](const std::string& p) { return p + ".partial"; };
+  struct Cleanup {
+    std::vector<std::string> files;
+    ~Cleanup() {
+      for (const auto& f : files) remove_quietly(f);
+    }
+  } cleanup;
+  for (const auto& o : outs) cleanup.files.push_back(partial(o.second));
   try {
     if (all) {
       const std::size_t n = h5md_frame_count(in);
-      for (std::size_t k = 0; k < n; ++k) append_lammps_dump(read_h5md_frame(in, static_cast<long>(k)), dump, k == 0);
+      for (std::size_t k = 0; k < n; ++k)
+        append_lammps_dump(read_h5md_frame(in, static_cast<long>(k)), partial(dump), k == 0);
+      rename_durable(partial(dump), dump);
       std::cerr << "shearcell: wrote " << n << " frames to " << dump << "\n";
       return kOk;
     }
     const H5mdFrame f = read_h5md_frame(in, frame);
-    if (!data.empty()) write_lammps_data(f, data);
-    if (!dump.empty()) append_lammps_dump(f, dump, true);
+    if (!data.empty()) write_lammps_data(f, partial(data));
+    if (!dump.empty()) append_lammps_dump(f, partial(dump), true);
     if (!forces.empty()) {
       nlohmann::json cfg = nlohmann::json::parse(f.config);
       cfg["fill"].erase("phi");  // the counts are resolved
@@ -255,13 +343,14 @@ int cmd_export(const std::vector<std::string>& a) {
         if (w.d.radius[i] != f.radius[i] || w.d.mass[i] != f.mass[i])
           throw ConfigError("export --forces: disk " + std::to_string(i) + " differs from the file's (radius or mass): --set changed the disks");
       transplant(DiskState{f.x, f.y, f.vx, f.vy, f.w, static_cast<long>(f.step)}, sim, true);
-      std::FILE* o = std::fopen(forces.c_str(), "w");
-      if (!o) throw std::runtime_error("cannot write " + forces);
+      std::FILE* o = std::fopen(partial(forces).c_str(), "w");
+      if (!o) throw std::runtime_error("cannot write " + partial(forces));
       std::fprintf(o, "# shearcell forces on %s frame %zu (t = %.17g s): id fx fy tz (N, N m)\n", in.c_str(), f.index, f.time);
       for (std::size_t i = 0; i < w.d.n; ++i)
         std::fprintf(o, "%zu %.17g %.17g %.17g\n", i + 1, w.d.fx[i], w.d.fy[i], w.d.tq[i]);
-      if (std::fclose(o) != 0) throw std::runtime_error("cannot write " + forces);
+      if (std::fclose(o) != 0) throw std::runtime_error("cannot write " + partial(forces));
     }
+    for (const auto& o : outs) rename_durable(partial(o.second), o.second);
     std::cerr << "shearcell: frame " << f.index << " of " << f.frames << " (step " << f.step << ", t = " << f.time
               << " s): " << f.x.size() << " disks, " << f.inner.bx.size() + f.outer.bx.size() << " bumps\n";
   } catch (const std::runtime_error& e) {
@@ -278,13 +367,15 @@ int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) then fails the write with EFBIG, reported like a full disk,
   // instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A closed progress pipe (stderr) must not stop a run: writes to it fail quietly instead.
+  std::signal(SIGPIPE, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << kUsage;
+    std::cout << usage_all();
     return args.empty() ? kBadInput : kOk;
   }
   if (args[0] == "--version") {
-    std::cout << "shearcell " << git_revision() << "\n";
+    std::cout << "shearcell " << git_revision() << " (" << SHEARCELL_BUILD << ")\n";
     return kOk;
   }
   const std::string cmd = args[0];
@@ -303,6 +394,9 @@ int main(int argc, char** argv) {
   } catch (const nlohmann::json::exception& e) {
     std::cerr << "shearcell: invalid input: " << e.what() << "\n";
     return kBadInput;
+  } catch (const Interrupted& e) {
+    std::cerr << "shearcell: " << e.what() << "\n";
+    return kInterrupted;
   } catch (const DamagedFile& e) {
     std::cerr << "shearcell: damaged file: " << e.what() << "\n";
     return kDamaged;

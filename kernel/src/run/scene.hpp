@@ -19,6 +19,7 @@ struct Schedule {
   double shear_start = 0;      // = end of relaxation
   double end = 0;
   double fill_radius = 0;      // the outer ring's radius at t = 0
+  double extent = 0;           // half side of a square centred on the axis that holds every particle
 };
 
 // A kind of contact the scene can form, for the checks of every pair (t_c/dt, damping).
@@ -29,6 +30,9 @@ struct ContactPair {
   bool report;       // listed in derived.pairs
   bool sets_dt;      // the contact can occur (its partners are present): dt resolves it
 };
+
+// Disks of a run at most: the neighbour tables index disks and bumps with 32-bit integers.
+inline constexpr double kMaxDisks = 1.0e9;
 
 class Scene {
  public:
@@ -43,13 +47,14 @@ class Scene {
   // Every kind of contact the scene can form, and the largest approach speed at the start.
   virtual std::vector<ContactPair> pairs(const Config& c) const = 0;
   virtual double impact_speed(const Config& c) const = 0;
+  // The phase schedule and the region of a run, from the config alone and with bounded work
+  // (validate range-checks the step count and the neighbour grid from it; build uses it).
+  virtual Schedule plan(const Config& c) const = 0;
   // Run-level:
-  // Fills w.d, w.inner, w.outer, w.b from w.cfg and returns the phase schedule.
+  // Fills w.d, w.inner, w.outer, w.b from w.cfg and returns plan(w.cfg).
   virtual Schedule build(World& w) const = 0;
   // The rings' motion at time t of the schedule.
   virtual void set_boundaries(World& w, const Schedule& s, double t) const = 0;
-  // Half side of a square centred on the axis that holds every particle for the whole run.
-  virtual double extent(const World& w, const Schedule& s) const = 0;
 };
 
 const Scene& scene_of(const Config& c);

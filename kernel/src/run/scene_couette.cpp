@@ -1,5 +1,7 @@
 #include "run/scene_couette.hpp"
 
+#include "run/interrupt.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -43,10 +45,101 @@ std::vector<std::pair<double, double>> lattice_in_annulus(double a, double rmin,
   return pts;
 }
 
+// The number of sites lattice_in_annulus lists, without listing them (validate's plan of a
+// large cell must not hold its lattice in memory).
+std::size_t lattice_count(double a, double rmin, double rmax) {
+  std::size_t n = 0;
+  const double h = a * std::sqrt(3.0) / 2;
+  const int rows = static_cast<int>(std::ceil(rmax / h)) + 1;
+  for (int row = -rows; row <= rows; ++row) {
+    const double y = row * h, shift = (row & 1) ? a / 2 : 0.0;
+    const int cols = static_cast<int>(std::ceil(rmax / a)) + 1;
+    for (int col = -cols; col <= cols; ++col) {
+      const double x = col * a + shift, r = std::hypot(x, y);
+      if (r >= rmin && r <= rmax) ++n;
+    }
+  }
+  return n;
+}
+
+// More triangular-lattice sites than an annulus of these radii can hold (its area per site
+// plus a site per spacing along both rims): a radius below this count cannot fit the disks.
+double sites_at_most(double a, double rmin, double rmax) {
+  if (rmax <= rmin) return 0;
+  return M_PI * (rmax * rmax - rmin * rmin) / (a * a * std::sqrt(3.0) / 2) + 2 * M_PI * (rmax + rmin) / a * 2 + 16;
+}
+
+// The enlarged annulus: grown from the outer ring by a quarter spacing until every disk has a
+// lattice site clear of the outer bumps. Radii that cannot hold the disks by area are passed
+// without listing their sites, so the work is that of the last few radii.
+constexpr double kMaxLatticeWalk = 1.0e9;
+
+struct Fill {
+  double radius;
+  std::vector<std::pair<double, double>> sites;  // innermost first
+};
+
+Fill plan_fill(const Config& c, std::size_t n, bool keep_sites) {
+  const double a = c.lattice_spacing;
+  const double rmin = c.inner.radius + c.inner.bump_offset + c.inner.bump_radius + a / 2;
+  const double outer_margin = -c.outer.bump_offset + c.outer.bump_radius + a / 2;
+  Fill f{c.outer.radius, {}};
+  for (long grown = 0;; ++grown) {
+    if (grown > 10000000)
+      throw ConfigError("fill.lattice_spacing: the lattice fill of " + std::to_string(n) +
+                        " disks does not fit within ten million quarter-spacings of walls.outer.radius");
+    const double rmax = f.radius - outer_margin;
+    // the square of lattice points the listing walks, bounded (and its row counts fit an int)
+    const double walked = (2 * std::ceil(rmax / (a * std::sqrt(3.0) / 2)) + 3) * (2 * std::ceil(rmax / a) + 3);
+    if (!(walked <= kMaxLatticeWalk))
+      throw ConfigError("walls.outer.radius: the lattice fill (spacing fill.lattice_spacing = " + fmt(a) + " m) would walk " +
+                        fmt(walked) + " lattice points of a square " + fmt(2 * rmax) + " m across, more than " +
+                        fmt(kMaxLatticeWalk));
+    if (sites_at_most(a, rmin, rmax) >= static_cast<double>(n)) {
+      check_interrupt("filling the lattice");
+      if (!keep_sites) {
+        if (lattice_count(a, rmin, rmax) >= n) break;
+      } else {
+        f.sites = lattice_in_annulus(a, rmin, rmax);
+        if (f.sites.size() >= n) break;
+      }
+    }
+    f.radius += a / 4;
+  }
+  if (keep_sites) f.sites.resize(n);
+  return f;
+}
+
+Schedule schedule_of(const Config& c, double fill_radius) {
+  Schedule s;
+  s.fill_radius = fill_radius;
+  s.compression_end = (fill_radius - c.outer.radius) / c.compression_rate + (c.compression_steps - 1) * c.compression_pause;
+  s.shear_start = s.compression_end + c.relax_time;
+  s.end = s.shear_start + c.shear_time;
+  s.extent = fill_radius + 4 * c.lattice_spacing;
+  return s;
+}
+
+std::size_t disk_count(const Config& c) {
+  std::size_t n = 0;
+  for (const auto& sp : c.species) n += static_cast<std::size_t>(sp.count);
+  return n;
+}
+
 }  // namespace
 
 void CouetteScene::check(const Config& c) const {
   if (!c.walls_enabled) throw ConfigError("walls.enabled: the couette scene needs its rings");
+  // the rings' bumps must leave room for a disk between them
+  double dmax = 0;
+  for (const auto& sp : c.species) dmax = std::max(dmax, sp.diameter);
+  const double inner_reach = c.inner.bump_radius > 0 ? c.inner.bump_radius + c.inner.bump_offset : 0;
+  const double outer_reach = c.outer.bump_radius > 0 ? c.outer.bump_radius - c.outer.bump_offset : 0;
+  const double gap = c.outer.radius - c.inner.radius - inner_reach - outer_reach;
+  if (gap < dmax)
+    throw ConfigError(std::string(inner_reach >= outer_reach ? "walls.inner.bump_radius" : "walls.outer.bump_radius") +
+                      ": the bumps leave " + fmt(gap) + " m between the rings, less than the largest diameter (" +
+                      fmt(dmax) + " m)");
 }
 
 void CouetteScene::derive(Config& c) const {
@@ -62,6 +155,13 @@ void CouetteScene::derive(Config& c) const {
     // The paper's phi is proportional to the count: 2911 disks of Table II <-> 0.811.
     const double target = c.phi_definition == "paper" ? c.phi * kTableIIPhi / kPaperPhi : c.phi;
     const double scale = target * annulus / area;
+    for (std::size_t k = 0; k < c.species.size(); ++k) {
+      const double want = c.species[k].count * scale;
+      if (!(want < kMaxDisks))
+        throw ConfigError("fill.phi: " + fmt(c.phi) + " would need " + fmt(want) + " disks of species[" +
+                          std::to_string(k) + "] (diameter " + fmt(c.species[k].diameter) + " m) between the rings, more than " +
+                          fmt(kMaxDisks));
+    }
     for (auto& s : c.species) s.count = static_cast<int>(std::lround(s.count * scale));
     area = 0;
     count = 0;
@@ -78,6 +178,8 @@ void CouetteScene::derive(Config& c) const {
     throw ConfigError("species: the disks would cover " + fmt(phi_geom) +
                       " of the annulus (> 0.9): more disks than fit between the rings");
   if (count == 0) throw ConfigError("species: no disks (every count is 0)");
+  if (static_cast<double>(count) >= kMaxDisks)
+    throw ConfigError("species: " + std::to_string(count) + " disks in all, more than " + fmt(kMaxDisks));
   c.derived["phi_geometric"] = phi_geom;
   c.derived["phi_paper"] = phi_geom * kPaperPhi / kTableIIPhi;
   c.derived["n_disks"] = count;
@@ -106,17 +208,9 @@ Schedule CouetteScene::build(World& w) const {
     std::swap(labels[i - 1], labels[std::min(j, i - 1)]);
   }
   const double a = c.lattice_spacing;
-  const double rmin = c.inner.radius + c.inner.bump_offset + c.inner.bump_radius + a / 2;
-  // Enlarge the annulus until every disk has a lattice site clear of the outer bumps.
-  const double outer_margin = -c.outer.bump_offset + c.outer.bump_radius + a / 2;
-  double rfill = c.outer.radius;
-  std::vector<std::pair<double, double>> pts;
-  for (;;) {
-    pts = lattice_in_annulus(a, rmin, rfill - outer_margin);
-    if (pts.size() >= labels.size()) break;
-    rfill += a / 4;
-  }
-  pts.resize(labels.size());
+  Fill fill = plan_fill(c, labels.size(), true);
+  const double rfill = fill.radius;
+  std::vector<std::pair<double, double>>& pts = fill.sites;
   // Number the disks along a Morton curve: neighbours in space get nearby indices, so the
   // force loop finds a disk's partners in cache (radius order made that 2x slower).
   auto morton = [&](const std::pair<double, double>& p) {
@@ -138,18 +232,13 @@ Schedule CouetteScene::build(World& w) const {
     w.d.species[i] = sp;
     set_mass(w, i, mass_of(c, sp, w.d.radius[i]));
   }
-  s.fill_radius = rfill;
-  s.compression_end = (rfill - c.outer.radius) / c.compression_rate + (c.compression_steps - 1) * c.compression_pause;
-  s.shear_start = s.compression_end + c.relax_time;
-  s.end = s.shear_start + c.shear_time;
+  s = schedule_of(c, rfill);
   finish_world(w, s);
   return s;
 }
 
-void CouetteScene::set_boundaries(World& w, const Schedule& s, double t) const { move_rings(w, s, t); }
+Schedule CouetteScene::plan(const Config& c) const { return schedule_of(c, plan_fill(c, disk_count(c), false).radius); }
 
-double CouetteScene::extent(const World& w, const Schedule& s) const {
-  return s.fill_radius + 4 * w.cfg.lattice_spacing;
-}
+void CouetteScene::set_boundaries(World& w, const Schedule& s, double t) const { move_rings(w, s, t); }
 
 }  // namespace shearcell

@@ -72,7 +72,6 @@ double ParticlesScene::impact_speed(const Config& c) const {
 
 Schedule ParticlesScene::build(World& w) const {
   const Config& c = w.cfg;
-  Schedule s;
   w.d.resize(c.particles.size());
   for (std::size_t i = 0; i < c.particles.size(); ++i) {
     const ParticleSpec& p = c.particles[i];
@@ -85,23 +84,25 @@ Schedule ParticlesScene::build(World& w) const {
     w.d.species[i] = p.species;
     set_mass(w, i, p.mass);
   }
-  s.fill_radius = c.outer.radius;
-  s.compression_end = s.shear_start = 0;
-  s.end = c.shear_time;
+  const Schedule s = plan(c);
   finish_world(w, s);
   return s;
 }
 
-void ParticlesScene::set_boundaries(World& w, const Schedule& s, double t) const { move_rings(w, s, t); }
-
-// With rings, the region inside the outer one; without, the disks' start with a metre to
-// spare (a disk that leaves it still has a cell, clamped at the edge).
-double ParticlesScene::extent(const World& w, const Schedule& s) const {
-  double extent = s.fill_radius + 4 * w.cfg.lattice_spacing;
-  if (!w.cfg.walls_enabled)
-    for (std::size_t i = 0; i < w.d.n; ++i)
-      extent = std::max(extent, std::max(std::abs(w.d.x[i]), std::abs(w.d.y[i])) + 1.0);
-  return extent;
+// No preparation: the run is its shear phase. With rings, the region inside the outer one;
+// without, the disks' start with a metre to spare (a disk that leaves it still has a cell,
+// clamped at the edge).
+Schedule ParticlesScene::plan(const Config& c) const {
+  Schedule s;
+  s.fill_radius = c.outer.radius;
+  s.compression_end = s.shear_start = 0;
+  s.end = c.shear_time;
+  s.extent = s.fill_radius + 4 * c.lattice_spacing;
+  if (!c.walls_enabled)
+    for (const ParticleSpec& p : c.particles) s.extent = std::max(s.extent, std::max(std::abs(p.x), std::abs(p.y)) + 1.0);
+  return s;
 }
+
+void ParticlesScene::set_boundaries(World& w, const Schedule& s, double t) const { move_rings(w, s, t); }
 
 }  // namespace shearcell

@@ -13,14 +13,12 @@
 
 #include "model/derived.hpp"
 #include "numerics/integrators.hpp"
+#include "run/interrupt.hpp"
 #include "run/scene.hpp"
 
 namespace shearcell {
 
 namespace {
-
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_signal(int) { g_interrupted = 1; }
 
 long to_step(double t, double dt) { return std::lround(t / dt); }
 
@@ -64,8 +62,7 @@ Simulation::Simulation(Config c) {
   double rmax = 0;
   for (double r : w_.d.radius) rmax = std::max(rmax, r);
   for (double r : w_.b.radius) rmax = std::max(rmax, r);
-  const double extent = w_.scene->extent(w_, s_);
-  w_.search.setup(w_.d.n, w_.b.n, extent, rmax, w_.cfg.skin, w_.cfg.near_skin,
+  w_.search.setup(w_.d.n, w_.b.n, s_.extent, rmax, w_.cfg.skin, w_.cfg.near_skin,
                   needs_history(w_.cfg), w_.cfg.walls_enabled);
   w_.search.reserve(w_.table);
   stepper_ = make_stepper(w_.cfg);
@@ -129,15 +126,16 @@ int Simulation::run(const RunOptions& o) {
   const Config& c = w_.cfg;
   const long n_end = total_steps();
   const long shear_step = to_step(s_.shear_start, w_.dt);
-  const long obs_every = std::max(1L, to_step(c.observables_interval, w_.dt));
-  const long ckpt_every = std::max(1L, to_step(c.checkpoint_interval, w_.dt));
-  const long stop_step = o.stop_at >= 0 ? to_step(o.stop_at, w_.dt) : -1;
+  // intervals longer than the run mean "once": capped there, so that the step counts fit
+  const double span = s_.end + w_.dt;
+  const long obs_every = std::max(1L, to_step(std::min(c.observables_interval, span), w_.dt));
+  const long ckpt_every = std::max(1L, to_step(std::min(c.checkpoint_interval, span), w_.dt));
+  const long stop_step = o.stop_at >= 0 ? to_step(std::min(o.stop_at, span), w_.dt) : -1;
   std::vector<long> snaps;
   for (int k = 0; k < c.snap_count; ++k)
     snaps.push_back(to_step(s_.shear_start + c.snap_start + k * c.snap_interval, w_.dt));
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  install_interrupt_handlers();
   {
     const std::string cfg = c.resolved.dump();
     config_hash_ = Sha256::of(cfg.data(), cfg.size());
@@ -184,7 +182,7 @@ int Simulation::run(const RunOptions& o) {
   while (w_.step < n_end) {
     const long s = w_.step;
     if (s > step0 && s % ckpt_every == 0 && s != n_end) write_checkpoint(o.out_path);
-    if (g_interrupted || s == stop_step) {
+    if (interrupt_requested() || s == stop_step) {
       write_checkpoint(o.out_path);
       std::cerr << "shearcell: interrupted at t = " << w_.t << " s; continue with --resume\n";
       return kInterrupted;
@@ -229,6 +227,10 @@ int Simulation::run(const RunOptions& o) {
   if (next_snap != snaps.size())
     throw std::logic_error("snapshot " + std::to_string(next_snap) + " at step " + std::to_string(snaps[next_snap]) +
                            " lies beyond the run's last step " + std::to_string(w_.step));
+  // a file short of its schedule is never written (its snapshots are what the analysis averages)
+  if (out_.snap_time.size() != static_cast<std::size_t>(c.snap_count))
+    throw std::logic_error("the run recorded " + std::to_string(out_.snap_time.size()) + " of its " +
+                           std::to_string(c.snap_count) + " snapshots; no result written");
   if (out_.compressed_pos.empty())
     for (std::size_t i = 0; i < w_.d.n; ++i) {
       out_.compressed_pos.push_back(w_.d.x[i]);
