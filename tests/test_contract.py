@@ -42,10 +42,10 @@ def test_partner_kinds_come_from_the_file(tmp_path):
         run.contacts.is_kind("inner_ring")       # a misspelt name is a programming error
 
 
-def test_legacy_kind_spelling_is_read_unknown_names_refused(tmp_path):
-    legacy = ("disk", "inner ring", "outer ring", "inner bump", "outer bump")
-    run = contract.read_run(small_run(tmp_path / "old.h5", partner_kinds=legacy))
-    assert run.contacts.kinds == contract.PARTNER_KINDS
+def test_names_outside_the_contract_are_refused(tmp_path):
+    spaced = ("disk", "inner ring", "outer ring", "inner bump", "outer bump")
+    with pytest.raises(ContractError, match="'inner ring'"):
+        contract.read_run(small_run(tmp_path / "old.h5", partner_kinds=spaced))
     with pytest.raises(ContractError, match="'obstacle'"):
         contract.read_run(small_run(tmp_path / "bad.h5", partner_kinds=("disk", "obstacle")))
 
@@ -84,13 +84,47 @@ def test_sealed_file_verifies_and_every_damage_is_found(tmp_path):
         contract.verify_result(p)
 
 
-def test_unsealed_file_is_refused_when_sealing_is_required(tmp_path):
+def test_an_unsealed_or_stripped_file_is_refused_by_every_reader(tmp_path):
+    """No unsealed fallback: a file without the userblock (never sealed, or its seal stripped)
+    is refused by the checksum, the run readers and the NetCDF reader alike."""
     path = tmp_path / "plain.h5"
     with h5py.File(path, "w") as f:
         f["x"] = 1
     assert contract.checksum_problem(path).startswith("no checksum")
     with pytest.raises(ChecksumError, match="no checksum"):
-        contract.verify_result(path, allow_unsealed=False)
+        contract.verify_result(path)
+    stripped = tmp_path / "stripped.h5"
+    stripped.write_bytes(small_run(tmp_path / "run.h5").read_bytes()[contract.USERBLOCK:])
+    for read in (contract.read_run, contract.read_parameters, contract.read_velocities, contract.RunFrames):
+        with pytest.raises(ChecksumError, match="no checksum"):
+            read(stripped)
+
+
+def test_netcdf_files_are_sealed_and_checked_where_read(tmp_path):
+    import xarray as xr
+    ds = xr.Dataset({"v": ("r", np.arange(100.0))}, attrs={"source": "test"})
+    path = tmp_path / "reduced.nc"
+    contract.write_dataset(ds, path, "test")
+    contract.verify_result(path)
+    assert contract.open_dataset(path)["v"].values.tolist() == list(np.arange(100.0))
+    data = path.read_bytes()
+    # a flipped bit anywhere after the seal, the seal stripped, the file cut short: each refused
+    for k, pos in enumerate(list(range(contract.USERBLOCK + 3, len(data), max(1, len(data) // 25))) + [len(data) - 1]):
+        bad = bytearray(data)
+        bad[pos] ^= 0x04
+        p = tmp_path / f"flip{k}.nc"
+        p.write_bytes(bytes(bad))
+        with pytest.raises(ChecksumError, match=str(p)):
+            contract.open_dataset(p)
+    for name, body in (("stripped", data[contract.USERBLOCK:]), ("cut", data[:-7])):
+        p = tmp_path / f"{name}.nc"
+        p.write_bytes(body)
+        with pytest.raises(ChecksumError):
+            contract.open_dataset(p)
+    # equal content, equal bytes (the seal is part of them)
+    again = tmp_path / "again.nc"
+    contract.write_dataset(ds, again, "test")
+    assert again.read_bytes() == data
 
 
 @pytest.mark.skipif(not (ROOT / "build/bin/shearcell").exists(), reason="kernel not built")
@@ -169,8 +203,8 @@ def test_geometry_and_drive():
 
 def test_no_other_module_opens_contract_files():
     """The one-reader rule: h5py.File, xr.open_dataset/load_dataset and .to_netcdf appear only in
-    the contract module (tests may build files by hand to test the reader itself)."""
-    allowed = {"shearcell_analysis/contract.py"}
+    the contract package (tests may build files by hand to test the reader itself)."""
+    allowed = {f"shearcell_analysis/contract/{p.name}" for p in (ROOT / "shearcell_analysis/contract").glob("*.py")}
     offenders = []
     for folder in ("shearcell_analysis", "figures", "paper_checks", "workflow"):
         for path in (ROOT / folder).rglob("*.py"):

@@ -89,7 +89,7 @@ def test_a_checkpoint_of_another_kernel_build_is_not_resumed(tmp_path):
     assert res.returncode == 0, res.stderr[-2000:]
     log = (work / "logs/simulate" / f"{cfg.parent.name}.log").read_text()
     assert "written by another kernel build: starting afresh" in log and "resuming" not in log
-    contract.verify_result(out, allow_unsealed=True)
+    contract.verify_result(out)
 
 
 def test_a_damaged_result_is_found_moved_aside_and_simulated_again(tmp_path):

@@ -1,15 +1,17 @@
-"""Which result files of the plan fail their checksum (shearcell_analysis.contract.verify_result).
+"""Which sealed files of the plan fail their checksum (shearcell_analysis.contract.verify_result):
+the run files, the reduced runs and the study files.
 
-Called by workflow/rules/common.smk while the DAG is built: a run.h5 that fails is moved to
-run.h5.damaged and a line is appended to damage.log beside it. That log is an input of the
-rule that reads the run file (reduce_run; checks for the bottom-friction run), so the new
-line makes that job rerun, which needs the run file, which is simulated again; everything
-made from it follows by mtime. (A missing run file alone is not remade while what was made
-from it is up to date: Snakemake treats it as a deleted intermediate.) Hashing every result at every invocation would cost seconds on the paper's
+Called while the DAG is built (the Snakefile): a file that fails is moved to <file>.damaged
+and a line is appended to its damage log, <file>.damage.log. That log is an input of every
+rule that reads the file (reduce_run reads run files, make_study reduced runs, the figures
+and the checks study files), so the new line makes that job rerun, which needs the file,
+which is made again; everything made from it follows by mtime. (A missing file alone is not
+remade while what was made from it is up to date: Snakemake treats it as a deleted
+intermediate.) Hashing every file at every invocation would cost seconds on the paper's
 ~2 GB of run files, so a file that passed is remembered by (size, mtime, ctime, inode) in
-.snakemake/shearcell/verified.json and hashed again only once it changed; the reduction reads
-every run file with a full check anyway (contract.read_run), so damage that keeps a file's
-metadata (bit rot) is still found before a number is computed from it.
+.snakemake/shearcell/verified.json and hashed again only once it changed; every reader checks
+the seal in full anyway (contract.read_run, contract.open_dataset), so damage that keeps a
+file's metadata (bit rot) is still found before a number is computed from it.
 """
 import json
 import os
@@ -57,8 +59,8 @@ def damaged(paths, cache=CACHE):
 
 
 def damage_log(path):
-    """The log beside a result file that records each time it was found damaged."""
-    return str(Path(path).with_name("damage.log"))
+    """The log beside a sealed file that records each time it was found damaged."""
+    return f"{path}.damage.log"
 
 
 def set_aside(path, problem):

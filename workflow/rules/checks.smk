@@ -50,7 +50,7 @@ rule checks:
         studies=expand("results/studies/{study}.nc", study=STUDY_NAMES),
         stop_run=STOP_RUN,
         code=CHECKS_SOURCES,
-        damage=damage_log(STOP_RUN),
+        damage=damage_logs([STOP_RUN] + [f"results/studies/{s}.nc" for s in STUDY_NAMES]),
     output:
         json="results/checks.json",
         md="results/checks.md",

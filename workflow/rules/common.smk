@@ -19,39 +19,58 @@ try:
 except PlanError as err:
     raise WorkflowError(f"config: {err}") from None
 
+# Every job runs with SHEARCELL_WORKFLOW_JOB set to this directory, which its processes inherit:
+# how a later run tells a killed workflow's jobs from any other process (workflow/lib/recovery.py).
+def _job_prefix():
+    import os
+    import shlex
+    job = shlex.quote(os.path.realpath(os.getcwd())).replace("{", "{{").replace("}", "}}")
+    return f"set -euo pipefail; export SHEARCELL_WORKFLOW_JOB={job}; "
+
+
+shell.prefix(_job_prefix())
+
 RUN_IDS = sorted(PLAN.runs)
 STUDY_NAMES = sorted(PLAN.studies)
 STOP_RUN = "results/checks/bottom_stop/run.h5"
 RESULT_FILES = [f"results/runs/{rid}/run.h5" for rid in RUN_IDS] + [STOP_RUN]
+# every sealed file the plan makes and reads again (workflow/lib/integrity.py); the readings'
+# run files join from readings_plan.smk
+SEALED_FILES = (RESULT_FILES + [f"results/reduced/{rid}.nc" for rid in RUN_IDS]
+                + [f"results/studies/{s}.nc" for s in STUDY_NAMES])
 
 
-def _set_aside_damaged_results():
-    """A result that fails its checksum is moved to <file>.damaged and logged in damage.log
-    beside it, an input of the job that reads it: the DAG simulates it again and remakes what
-    depends on it (workflow/lib/integrity.py, docs/workflow.md "Faults"). Only in the main
-    process, and not in a dry run, which says what a run would do instead."""
+def recover_and_check(sealed):
+    """The two things a run does before its DAG stands (docs/workflow.md, "Faults"): undo what a
+    killed workflow left (workflow/lib/recovery.py), then set aside every damaged sealed file
+    (workflow/lib/integrity.py). A dry run says what a run would do and changes nothing."""
     from snakemake.common import Mode
     from snakemake.logging import logger
-    from workflow.lib import integrity
+    from workflow.lib import integrity, recovery
 
-    if workflow.mode != Mode.default:
+    if workflow.mode != Mode.default:   # a cluster job's own Snakemake: the main process did it
         return
-    for path, problem in integrity.damaged(RESULT_FILES).items():
-        if getattr(logger, "dryrun", False):
-            logger.warning(f"{problem}\n  a run without -n moves it to {path}.damaged and simulates it again")
+    dry = bool(getattr(logger, "dryrun", False))
+    recovery.recover(".", dry_run=dry, say=logger.warning)
+    for path, problem in integrity.damaged(sealed).items():
+        if dry:
+            logger.warning(f"{problem}\n  a run without -n moves it to {path}.damaged and makes it again")
         else:
             moved = integrity.set_aside(path, problem)
-            logger.warning(f"{problem}\n  moved to {moved}: it is simulated again")
-
-
-_set_aside_damaged_results()
+            logger.warning(f"{problem}\n  moved to {moved}: it is made again")
 
 
 def damage_log(path):
-    """[the damage log of a result file] if one was written, else []: an input of the job
-    that reads the file, so that a damaged file is remade (workflow/lib/integrity.py)."""
-    log = str(Path(path).with_name("damage.log"))
+    """[the damage log of a sealed file] if one was written, else []: an input of the job that
+    reads the file, so that a damaged file is remade (workflow/lib/integrity.py)."""
+    from workflow.lib.integrity import damage_log as log_of
+
+    log = log_of(path)
     return [log] if Path(log).exists() else []
+
+
+def damage_logs(paths):
+    return [log for p in paths for log in damage_log(p)]
 
 
 def _figure_scripts():
@@ -95,8 +114,9 @@ def kernel_sources():
 
 
 def analysis_sources():
-    """The reduction code: editing it re-reduces (never re-simulates)."""
-    return sorted(glob("shearcell_analysis/*.py"))
+    """The reduction code (the contract package included): editing it re-reduces (never
+    re-simulates)."""
+    return sorted(glob("shearcell_analysis/**/*.py", recursive=True))
 
 
 def figure_helpers():
@@ -122,6 +142,10 @@ def study_reduced(wildcards):
     return [f"results/reduced/{rid}.nc" for rid in PLAN.study_runs(wildcards.study)]
 
 
+def study_reduced_damage(wildcards):
+    return damage_logs(study_reduced(wildcards))
+
+
 def study_description(wildcards):
     return study_description_of(wildcards.study)
 
@@ -142,6 +166,10 @@ def study_description_of(name):
 
 def figure_studies(wildcards):
     return {name: f"results/studies/{name}.nc" for name in PLAN.figures[int(wildcards.n)]}
+
+
+def figure_damage(wildcards):
+    return damage_logs(figure_studies(wildcards).values())
 
 
 def figure_script(wildcards):

@@ -6,6 +6,7 @@ rule figure:
         unpack(figure_studies),
         script=figure_script,
         helpers=figure_helpers(),
+        damage=figure_damage,
     output:
         pdf="results/figures/fig{n}.pdf",
         png="results/figures/fig{n}.png",

@@ -12,6 +12,7 @@ rule movie:
     input:
         run=lambda wildcards: f"results/runs/{MOVIES[wildcards.movie][0]}/run.h5",
         code=MOVIE_SCRIPTS,
+        damage=lambda wildcards: damage_log(f"results/runs/{MOVIES[wildcards.movie][0]}/run.h5"),
     output:
         "results/movies/{movie}.mp4",
     params:
@@ -39,6 +40,7 @@ rule xdmf:
     input:
         run="results/{path}/run.h5",
         code=XDMF_SCRIPTS,
+        damage=lambda wildcards: damage_log(f"results/{wildcards.path}/run.h5"),
     output:
         xdmf3="results/{path}/run.xdmf",
         xdmf2="results/{path}/run.xdmf2",

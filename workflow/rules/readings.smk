@@ -43,6 +43,7 @@ rule jamming:
     input:
         runs=expand("results/readings/jamming/{point}/run.h5", point=JAMMING_POINTS),
         code=analysis_sources(),
+        damage=damage_logs(JAMMING_RUNS),
     output:
         json="results/readings/jamming.json",
         md="results/readings/jamming.md",
@@ -97,6 +98,7 @@ rule preparations:
     input:
         runs=expand("results/readings/preparations/{point}/run.h5", point=PREPARATION_POINTS),
         code=analysis_sources(),
+        damage=damage_logs(PREPARATION_RUNS),
     output:
         json="results/readings/preparations.json",
         md="results/readings/preparations.md",

@@ -14,6 +14,7 @@ def _seeds(n):
 
 JAMMING_POINTS = [f"mu{mu:g}_phi{phi:g}_s{seed}" for mu in JAMMING["mu"] for phi in JAMMING["phi"]
                   for seed in _seeds(JAMMING["seeds"])]
+JAMMING_RUNS = [f"results/readings/jamming/{p}/run.h5" for p in JAMMING_POINTS]
 
 
 def jamming_point(name):
@@ -56,6 +57,7 @@ def jamming_config_text(wildcards):
 PREPARATIONS = config["readings"]["preparations"]
 PREPARATION_POINTS = [f"{name}_s{seed}" for name in PREPARATIONS["candidates"]
                       for seed in _seeds(PREPARATIONS["seeds"])]
+PREPARATION_RUNS = [f"results/readings/preparations/{p}/run.h5" for p in PREPARATION_POINTS]
 
 
 def preparation_point(name):

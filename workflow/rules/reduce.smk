@@ -25,6 +25,7 @@ rule make_study:
     input:
         runs=study_reduced,
         code=analysis_sources(),
+        damage=study_reduced_damage,
     output:
         "results/studies/{study}.nc",
     params:

@@ -1,6 +1,6 @@
 """One snapshot at a time from a run.h5, for the movie and the XDMF sidecars.
 
-A thin layer over the data contract's reader (shearcell_analysis/contract.py, RunFrames):
+A thin layer over the data contract's reader (shearcell_analysis/contract/frames.py, RunFrames):
 the time-independent parts once, each frame's positions, velocities, spins and contacts when
 asked, so that a 3000-snapshot reference run (490 MB) is never in memory at once. Adds what a
 viewer needs: the signed wall speed, the rings' angles, the per-disk normal stress.
