@@ -150,9 +150,13 @@ reduce:
   forces: {start: 62.8, end: 122.8, spacing: 0.1}
   steady: {start: 62.8, end: null, spacing: 0.2}
   # vt_mean_far: v_t over every revolution after the first, i.e. revolutions 2-6 (1500
-  # snapshots) of the reference run, for its far field (issue #9); = vt_mean for 2-revolution runs
+  # snapshots) of the reference run, for its far field; = vt_mean for 2-revolution runs
   far_field: {start: 62.8, end: null, spacing: 0.2}
-  steady_blocks: 5
+  # vt_block: the steady window cut into blocks of at least one revolution each (the steady
+  # checks refuse shorter ones): the reference run's 300 s after the first revolution in four
+  # blocks of 75 s (1.19 revolutions); a 2-revolution run's blocks are shorter and its steady
+  # checks NOT COMPUTABLE
+  steady_blocks: 4
   error_blocks: 10
   profile_positions: 50
   profile_window: 1.5e-3

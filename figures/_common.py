@@ -21,7 +21,7 @@ from shearcell_analysis import contract  # noqa: E402
 from shearcell_analysis.contract import config_of, walls_of  # noqa: E402 (for the scripts)
 
 __all__ = ["R_LABEL", "REST_FLOOR", "contract", "config_of", "walls_of", "parse", "save", "label", "param_dim", "positive",
-           "profile_lines", "profile_figure", "disks", "rings"]
+           "profile_lines", "profile_figure", "disks", "rings", "paper_figure"]
 
 R_LABEL = r"$r = (r' - R_{\rm in}) / d_{\rm small}$"
 
@@ -38,6 +38,15 @@ def parse(description):
         name, path = item.split("=", 1)
         studies[name] = contract.open_dataset(path)
     return studies, json.loads(a.options), a.out
+
+
+def paper_figure(key):
+    """What the paper's figure `key` draws (its scale, its curves), from the `figures` table of
+    paper_checks/claims.yaml: the checks read the figure as drawn from the same entry."""
+    import yaml
+    path = Path(__file__).resolve().parent.parent / "paper_checks" / "claims.yaml"
+    with open(path, encoding="utf-8") as f:
+        return yaml.safe_load(f)["figures"][key]
 
 
 def save(fig, stem):

@@ -287,8 +287,8 @@ def run(claims_doc, res) -> list[dict]:
     out = []
     for c in claims_doc["claims"]:
         o = evaluate(c, res, claims_doc["defaults"])
-        rec = {k: c.get(k) for k in ("id", "claim", "figure", "paper", "quantity", "relation",
-                                     "tolerance_reason", "note")}
+        rec = {k: c.get(k) for k in ("id", "claim", "section", "figure", "paper", "outside", "quantity",
+                                     "relation", "tolerance_reason", "note")}
         rec.update(dataclasses.asdict(o))
         out.append(rec)
     return out

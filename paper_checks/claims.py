@@ -28,6 +28,10 @@ def load(path=DEFAULT_CLAIMS) -> dict:
     dup = {i for i in ids if ids.count(i) > 1}
     if dup:
         raise ValueError(f"{path}: duplicate claim ids {sorted(dup)}")
+    from .freedoms import problems
+    bad = problems(doc)
+    if bad:
+        raise ValueError(f"{path}: freedoms: " + "; ".join(bad))
     from .quantities import QUANTITIES
     unknown = [c["id"] for c in doc["claims"] if c["quantity"]["name"] not in QUANTITIES]
     if unknown:

@@ -12,7 +12,11 @@ from .model import NotComputable
 
 DEFAULT_CSV = Path(__file__).parent / "data" / "experiment.csv"
 COLUMNS = ["id", "quantity", "figure", "x_name", "x", "x_unit", "y", "y_unit", "uncertainty",
-           "source", "method", "digitised_by", "note"]
+           "source", "quote", "method", "digitised_by", "note"]
+# how a row's value was obtained: from the paper's words (its `quote`, checked by
+# paper_checks.quotes), from another publication (its `source`), from a plot, from a data file
+METHODS = ("stated in the paper", "outside source (not in the paper)", "digitised from figure",
+           "author's data file")
 
 
 @lru_cache(maxsize=None)
@@ -28,6 +32,13 @@ def load(path=DEFAULT_CSV) -> tuple[dict, ...]:
     for r in rows:
         if not r["source"] or not r["method"] or not r["digitised_by"]:
             raise ValueError(f"{path}: row {r['id']} lacks provenance")
+        if not r["method"].startswith(METHODS):
+            raise ValueError(f"{path}: row {r['id']}: method {r['method']!r} is none of {METHODS}")
+        if r["method"] == METHODS[0] and not r["quote"]:
+            raise ValueError(f"{path}: row {r['id']} is stated in the paper but quotes no words of it")
+        if r["method"] == METHODS[1] and (r["quote"] or "Schöllmann" in r["source"]):
+            raise ValueError(f"{path}: row {r['id']} is from an outside source: no quote of the paper, "
+                             "and the source is that publication")
     return rows
 
 

@@ -157,3 +157,54 @@ def reading_histograms(positions, snapshot_ids, contacts, r_in, d_small, rings, 
     with np.errstate(invalid="ignore", divide="ignore"):
         hist = np.where(n[:, None] > 0, counts / (n[:, None] * np.diff(edges)[None, :]), np.nan)
     return edges, hist, samples
+
+
+# ---- the analysis bins of Fig. 20 (paper_checks/claims.yaml, rule fabric_bins) ---------------
+# The reduction stores each ring's histogram on STORAGE_WIDTH bins. The checks and the figure
+# read it on wider bins centred on the paper's preferred angles 90, -30 and +30 degrees: a width
+# that is a multiple of 10 degrees and divides their 60-degree spacing (so that a lower bin lies
+# between two preferred ones), the narrowest whose expected count per bin, for one seed's disks
+# spread evenly, reaches MIN_EXPECTED: then one seed's Poisson noise in a bin (1/sqrt(100) =
+# 10 %) stays below the prominence a peak must have (10 % of the histogram's range).
+
+STORAGE_WIDTH = 5.0
+CANDIDATE_WIDTHS = (10.0, 20.0, 30.0)
+MIN_EXPECTED = 100.0
+
+
+def rule_bin_width(samples_per_seed, candidates=CANDIDATE_WIDTHS, min_expected=MIN_EXPECTED):
+    """The narrowest candidate width (deg) at which samples_per_seed angles spread evenly over
+    180 degrees put at least min_expected in each bin; the widest candidate if none does."""
+    for w in sorted(candidates):
+        if samples_per_seed * w / 180.0 >= min_expected:
+            return float(w)
+    return float(max(candidates))
+
+
+def regroup(centres, density, width):
+    """A density histogram on equal bins (centres in (-90, 90], axis angles) regrouped onto bins
+    of `width` degrees centred on 90 - k width: (centres, mean density of the old bins in each).
+    Each new bin must hold whole old bins; raises ValueError otherwise. A width equal to the
+    old bins' returns the histogram as it is (the storage grid, not centred on 90)."""
+    centres = np.asarray(centres, float)
+    density = np.asarray(density, float)
+    if centres.size < 2:
+        raise ValueError("a histogram needs at least two bins")
+    old = float(np.median(np.diff(centres)))
+    if abs(width - old) < 1e-9:
+        return centres, density
+    ratio = width / old
+    n_new = 180.0 / width
+    first = 90.0 - width / 2.0          # lower edge of the bin centred on 90 (folded)
+    pos = ((centres - first) % 180.0) / old      # old bin centre in units of old bins past `first`
+    if abs(ratio - round(ratio)) > 1e-6 or abs(n_new - round(n_new)) > 1e-6 \
+            or np.any(np.abs(pos - 0.5 - np.round(pos - 0.5)) > 1e-6):
+        raise ValueError(f"bins of {old:g} deg starting at {centres[0]:g} cannot be regrouped into {width:g} deg "
+                         "bins centred on 90 deg")
+    k = np.floor(pos / round(ratio)).astype(int)
+    n_new = int(round(n_new))
+    out = np.array([density[k == j].mean() for j in range(n_new)])
+    new_c = (90.0 + np.arange(n_new) * width + 90.0) % 180.0 - 90.0
+    new_c = np.where(new_c <= -90.0, new_c + 180.0, new_c)
+    order = np.argsort(new_c)
+    return new_c[order], out[order]

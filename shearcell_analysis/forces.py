@@ -43,3 +43,30 @@ def snapshot_forces(run, k, partners="disks", r_range=None):
         r = (np.hypot(p[:, 0], p[:, 1]) - run.r_in) / run.d_small
         keep &= (r >= r_range[0]) & (r < r_range[1])
     return c.fn[sl][keep]
+
+
+# The tail of Fig. 21 as the paper reads it (paper_checks/claims.yaml, rule force_tail_window):
+# the forces above the mean, "a distinct tail for high forces", up to the end of Fig. 21(b)'s
+# axis, f/<f> = 20, fitted as a straight line through the drawn points of the semilog plot.
+TAIL_WINDOW = (1.0, 20.0)
+
+
+def tail_fit_log_bins(x, p, lo, hi=None, floor_decades=None, min_points=4):
+    """Decay rate k of p(x) ~ exp(-k x) by least squares on ln p over the non-empty bins with
+    lo <= x <= hi (hi None: every bin), each bin one point, as a line is laid through the points
+    of a semilog plot. floor_decades = n keeps only the bins within n decades below the largest
+    density in the window. Returns (k, standard error of k, bins used, largest x used); k is
+    NaN when fewer than min_points bins remain."""
+    x = np.asarray(x, float)
+    p = np.asarray(p, float)
+    sel = (x >= lo) & np.isfinite(p) & (p > 0)
+    if hi is not None:
+        sel &= x <= hi
+    if floor_decades is not None and np.any(sel):
+        sel &= p >= p[sel].max() * 10.0 ** (-floor_decades)
+    n = int(np.count_nonzero(sel))
+    if n < min_points:
+        return np.nan, np.nan, n, np.nan
+    (k, _), cov = np.polyfit(x[sel], np.log(p[sel]), 1, cov=True) if n > 3 else (
+        np.polyfit(x[sel], np.log(p[sel]), 1), np.full((2, 2), np.nan))
+    return float(-k), float(np.sqrt(cov[0, 0])), n, float(x[sel].max())

@@ -91,9 +91,29 @@ def _circular_bumps(angle, peaks):
     return y / (y.sum() * (angle[1] - angle[0]))
 
 
+# disks of one seed in each fabric ring of the paper's cell (r in [0, 6.6], [6.6, 13.2], [13.2, 20])
+FABRIC_COUNT = (690, 950, 1200)
+
+
+def fabric_angles():
+    """Bin centres of the reduction's fabric histogram: 36 bins of 5 degrees over (-90, 90]."""
+    return np.arange(-87.5, 90.0, 5.0)
+
+
+def triangle_hist(into=0.3, sense=1.0):
+    """Density of a shear-zone-like fabric: peaks at 90 and +-30 degrees, the one `sense` x 30
+    raised by `into`."""
+    return _circular_bumps(fabric_angles(), [(90, 1.0), (30 * sense, 1.0 + into), (-30 * sense, 1.0)])
+
+
 def reduced_run(amplitude=0.5, decay=1.0, floor=1e-5, spin_amp=0.3, layered=True,
                 fabric_into=0.3, omega_in=0.1, omega_out=0.0, corotating=False,
-                tail=0.85, drift=0.0, seed=0, run_id="synthetic", derived_values=None):
+                tail=0.85, drift=0.0, seed=0, run_id="synthetic", derived_values=None,
+                block_revolutions=1.0, fabric=None):
+    """block_revolutions: the length of each of the 10 vt_block blocks in revolutions of the
+    driving ring, the first starting after the first revolution (1: a run of 11 revolutions;
+    0.1: a 2-revolution run's second revolution cut in ten). fabric: the [3, 36] histogram
+    densities (default: a triangle in the shear zone and at the outer ring, nearly even between)."""
     rng = np.random.default_rng(seed)
     r = np.linspace(0.2, GAP - 0.3, 50)
     if corotating:
@@ -118,13 +138,15 @@ def reduced_run(amplitude=0.5, decay=1.0, floor=1e-5, spin_amp=0.3, layered=True
     widths = {"vt": [0.15, 0.05, 0.02], "vr": [0.1, 0.04, 0.015], "spin": [0.3, 0.1, 0.04]}
     centres = {"vt": np.interp(r_pdf, r, vt), "vr": np.zeros(3), "spin": np.zeros(3)}
 
-    angle = np.arange(-85.0, 90.1, 5.0)
+    angle = fabric_angles()
     sense = 1.0 if omega_in >= 0 else -1.0
     hist = np.stack([
-        _circular_bumps(angle, [(90, 1.0), (30 * sense, 1.0 + fabric_into), (-30 * sense, 1.0)]),
+        triangle_hist(fabric_into, sense),
         _circular_bumps(angle, [(90, 0.05), (30, 0.05), (-30, 0.05)]),
         _circular_bumps(angle, [(90, 1.0), (30, 1.0), (-30, 1.0)]),
-    ])
+    ]) if fabric is None else np.asarray(fabric, float)
+    period = 2 * np.pi / abs(omega_in if omega_in != 0 else omega_out)
+    block_start = period * (1.0 + block_revolutions * np.arange(n_block))
 
     f_bin = np.logspace(-2, np.log10(20), 40)
     force = tail * np.exp(-tail * f_bin)
@@ -151,11 +173,15 @@ def reduced_run(amplitude=0.5, decay=1.0, floor=1e-5, spin_amp=0.3, layered=True
     ds["vt_mean_far"] = _attrs(xr.DataArray(vt, dims="r"), "1", "mean tangential velocity, far-field window", mean)
     ds["vt_mean_far_err"] = _attrs(xr.DataArray(err, dims="r"), "1", "standard error of vt_mean_far")
     ds["vt_block"] = _attrs(xr.DataArray(block, dims=("block", "r")), "1", "vt_mean per block", mean)
+    ds["block_start"] = _attrs(xr.DataArray(block_start, dims="block"), "s", "first snapshot of the block")
+    ds["block_end"] = _attrs(xr.DataArray(block_start + block_revolutions * period - 0.2, dims="block"), "s",
+                             "last snapshot of the block")
     ds["phi"] = _attrs(xr.DataArray(phi, dims="r_phi"), "1", "area fraction")
     for v in ("vt", "vr", "spin"):
         p = np.stack([_laplace_pdf(bins, c, w) for c, w in zip(centres[v], widths[v])])
         ds[f"pdf_{v}"] = _attrs(xr.DataArray(p, dims=("r_pdf", f"bin_{v}")), "1", f"pdf of {v}")
     ds["fabric_angle_hist"] = _attrs(xr.DataArray(hist, dims=("ring", "angle")), "deg-1", "fabric orientation")
+    ds["fabric_count"] = _attrs(xr.DataArray(np.asarray(FABRIC_COUNT, np.int64), dims="ring"), "1", "disks in each ring")
     ds["force_pdf"] = _attrs(xr.DataArray(force, dims="f_bin"), "1", "p(f/<f>)")
     ds["force_pdf"].attrs.update(tail_exponent=-tail, tail_exponent_err=0.02)
     for i, name in enumerate(["chain_x0", "chain_y0", "chain_x1", "chain_y1"]):
@@ -190,7 +216,7 @@ def paper_world(root, spin_amp=0.3, layered=True, drift=0.0, missing=(), stop_ru
                       derived_values=derived_values)
     studies = {
         "reference": ref,
-        "base": reduced_run(decay=1.2, drift=drift, run_id="base", seed=1),
+        "base": reduced_run(decay=1.2, drift=drift, run_id="base", seed=1, block_revolutions=0.1),
         "outer": reduced_run(corotating=True, omega_in=0.0, omega_out=0.1, run_id="outer"),
         "reversed": reduced_run(omega_in=-0.1, run_id="reversed"),
         "mu": _study([reduced_run(a, d) for a, d in [(0.5, 1.06), (0.6, 1.0268), (0.65, 1.01), (0.7, 1.0)]],

@@ -33,21 +33,26 @@ def pdf_curve(res, study, var, r_pdf, select=None):
 
 
 @quantity("shear_transition_phi")
-def shear_transition_phi(res, study="phi", at=1.0, threshold=0.1, reference=0.811):
+def shear_transition_phi(res, study="phi", r_range=None, at=None, threshold=0.1, reference=None, top=0.811):
     """Packing fraction (the study's phi axis) halfway between the densest run that does not
-    shear and the loosest run above it that does; 'shears' means v_t(r = at) is at least
-    `threshold` times that of the reference run. The error is half the gap between the two."""
+    shear and the loosest run above it that does, among the runs at phi <= top (the jammed side
+    above is another transition). A run shears when its v_t in the band r_range (or at r = at)
+    is at least `threshold`: of the wall speed, or, with reference = phi_ref, times that of the
+    run at phi_ref. The error is half the gap between the two (a grid's resolution)."""
     dim = res.param_dim(study)
     phis = sorted(res.param_values(study))
-    ref, ref_e = band_value(res, {"study": study, "select": {dim: reference}}, at=at)
-    if ref <= 0:
-        raise NotComputable(f"reference run at phi = {reference} does not move at r = {at}")
-    shears = {p: band_value(res, {"study": study, "select": {dim: p}}, at=at)[0] >= threshold * ref
-              for p in phis}
-    below = [p for p in phis if p <= reference]
+    level = lambda p: band_value(res, {"study": study, "select": {dim: p}}, r_range, at)[0]
+    bar = threshold
+    if reference is not None:
+        ref = level(reference)
+        if ref <= 0:
+            raise NotComputable(f"reference run at phi = {reference} does not move")
+        bar = threshold * ref
+    shears = {p: level(p) >= bar for p in phis}
+    below = [p for p in phis if p <= top + 1e-9]
     for lo, hi in zip(below[::-1][1:], below[::-1]):
         if shears[hi] and not shears[lo]:
             return Scalar(0.5 * (lo + hi), 0.5 * (hi - lo), {"shears": {str(k): v for k, v in shears.items()}},
                           resolution=True)
-    raise NotComputable(f"no run below phi = {reference} that stops shearing: "
+    raise NotComputable(f"no run below phi = {top} that stops shearing: "
                         f"{ {str(k): v for k, v in shears.items()} }")

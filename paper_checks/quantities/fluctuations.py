@@ -44,15 +44,22 @@ def rms_slope_ratio(res, src, inner, outer, var="vt_rms", scale="log"):
 
 
 @quantity("rms_over_mean")
-def rms_over_mean(res, src, r_range):
-    """Median of rms(v_t) / |<v_t>| in the band: > 1 means fluctuations exceed the flow."""
+def rms_over_mean(res, src, r_range, statistic="median"):
+    """rms(v_t) / |<v_t>| in the band: > 1 means fluctuations exceed the flow. statistic =
+    'median': the median of the pointwise ratio; 'band_means': the band mean of rms over the
+    band mean of |v_t|."""
     x, rms, _ = source_profile(res, src, "vt_rms", None)
     _, mean, _ = source_profile(res, src, "vt_mean", None)
     sel = (x >= r_range[0]) & (x <= r_range[1]) & np.isfinite(rms) & np.isfinite(mean) & (mean != 0)
     if not np.any(sel):
         raise NotComputable(f"no usable points in {r_range}")
-    return Scalar(float(np.median(rms[sel] / np.abs(mean[sel]))), 0.0,
-                  {"points": int(np.count_nonzero(sel))})
+    if statistic == "median":
+        value = float(np.median(rms[sel] / np.abs(mean[sel])))
+    elif statistic == "band_means":
+        value = float(np.mean(rms[sel]) / np.mean(np.abs(mean[sel])))
+    else:
+        raise ValueError(f"statistic must be 'median' or 'band_means', not {statistic!r}")
+    return Scalar(value, 0.0, {"points": int(np.count_nonzero(sel)), "statistic": statistic})
 
 
 def pdf_at(res, study, var, r_pdf, select=None):

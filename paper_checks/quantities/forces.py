@@ -4,27 +4,27 @@ from __future__ import annotations
 
 import numpy as np
 
+from shearcell_analysis.forces import tail_fit_log_bins
+
 from . import quantity
 from ..model import NotComputable, Scalar
 from ..results import contract, geometry
 
 
 @quantity("force_tail_fit")
-def force_tail_fit(res, study, x_min=1.5, min_points=4):
-    """Decay rate k of p(x) ~ exp(-k x) fitted to the non-empty log bins with x >= x_min.
-    Our own fit, independent of the reduction's `tail_exponent` attribute."""
+def force_tail_fit(res, study, x_min=1.0, x_max=None, floor_decades=None, min_points=4):
+    """Decay rate k of p(x) ~ exp(-k x): a straight line through ln p of the non-empty log bins
+    with x_min <= x <= x_max (x_max None: to the last bin), optionally only those within
+    floor_decades decades below the window's largest density (shearcell_analysis.forces.
+    tail_fit_log_bins). Our own fit, independent of the reduction's `tail_exponent`."""
     da = res.var(study, "force_pdf")
     if da.ndim != 1:
         raise NotComputable(f"force_pdf has dims {da.dims}")
     x = np.asarray(da[da.dims[0]].values, float)
-    p = np.asarray(da.values, float)
-    sel = (x >= x_min) & np.isfinite(p) & (p > 0)
-    n = int(np.count_nonzero(sel))
-    if n < min_points:
-        raise NotComputable(f"{n} non-empty bins at f/<f> >= {x_min}: too few for a tail fit")
-    (k, c), cov = np.polyfit(x[sel], np.log(p[sel]), 1, cov=True) if n > 3 else (
-        np.polyfit(x[sel], np.log(p[sel]), 1), np.zeros((2, 2)))
-    return Scalar(float(-k), float(np.sqrt(cov[0, 0])), {"points": n, "x_max": float(x[sel].max())})
+    k, err, n, x_last = tail_fit_log_bins(x, np.asarray(da.values, float), x_min, x_max, floor_decades, min_points)
+    if not np.isfinite(k):
+        raise NotComputable(f"{n} non-empty bins in the window from f/<f> = {x_min}: too few for a tail fit")
+    return Scalar(k, err, {"points": n, "x_min": x_min, "x_max": x_last})
 
 
 @quantity("force_tail_attr")

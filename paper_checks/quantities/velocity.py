@@ -113,16 +113,43 @@ def vt_study_spread(res, study, r_range, values=None):
     return Scalar(spread, e, {"values": vals, "band_means": out.tolist()})
 
 
-@quantity("vt_study_max_difference")
-def vt_study_max_difference(res, study, r_range):
-    """Largest |v_t difference| between any two runs of the study at any r in the band."""
+def _study_band(res, study, r_range, values):
     da = res.var(study, "vt_mean")
     dim = res.param_dim(study)
+    if values is not None:
+        keep = [v for v in np.asarray(da[dim].values, float) if np.any(np.isclose(v, values, rtol=1e-3))]
+        if len(keep) != len(values):
+            raise NotComputable(f"{study}: {dim} values {values} not all among {da[dim].values.tolist()}")
+        da = da.sel({dim: keep})
     if dim not in da.dims or da.sizes[dim] < 2:
         raise NotComputable(f"{study}: need at least 2 runs along {dim}")
     sub = da.where((da["r"] >= r_range[0]) & (da["r"] <= r_range[1]), drop=True)
     if sub.size == 0:
         raise NotComputable(f"no points in {r_range}")
+    return sub, dim
+
+
+@quantity("vt_study_max_difference")
+def vt_study_max_difference(res, study, r_range, values=None):
+    """Largest |v_t difference| between any two runs of the study at any r in the band: what
+    a linear plot shows as two curves apart."""
+    sub, dim = _study_band(res, study, r_range, values)
     diff = (sub.max(dim) - sub.min(dim)).values
     i = int(np.nanargmax(diff))
     return Scalar(float(diff[i]), 0.0, {"r": float(sub["r"].values[i])})
+
+
+@quantity("vt_study_max_log_ratio")
+def vt_study_max_log_ratio(res, study, r_range, values=None):
+    """Largest |log10 of the ratio| of two runs' v_t at any r in the band, over the points where
+    every run's v_t is positive: what a semilog plot shows as two curves apart (a decade is one
+    tick spacing)."""
+    sub, dim = _study_band(res, study, r_range, values)
+    y = np.asarray(sub.transpose(dim, "r").values, float)
+    ok = np.all(np.isfinite(y) & (y > 0), axis=0)
+    if not np.any(ok):
+        raise NotComputable(f"no r in {r_range} where every run's v_t is positive")
+    ly = np.log10(y[:, ok])
+    spread = ly.max(axis=0) - ly.min(axis=0)
+    i = int(np.argmax(spread))
+    return Scalar(float(spread[i]), 0.0, {"r": float(sub["r"].values[ok][i]), "points": int(ok.sum())})

@@ -135,7 +135,7 @@ properties:
         allOf: [{$ref: "#/definitions/window"}]
         description: "snapshots of vt_mean_far, the profile the far-field check reads (revolutions 2-6 of the reference run)"
         default: {start: 62.8, end: null, spacing: 0.2}
-      steady_blocks: {type: integer, minimum: 1, description: "number of blocks for vt_block", default: 5}
+      steady_blocks: {type: integer, minimum: 1, description: "number of blocks for vt_block (the steady checks need each to span a revolution)", default: 4}
       error_blocks: {type: integer, minimum: 2, description: "blocks of the kinematics window for vt_mean_err", default: 10}
       profile_positions: {type: integer, minimum: 2, description: "number of radial positions n' (paper: 50)", default: 50}
       profile_window: {type: number, exclusiveMinimum: 0, description: "radial window width Delta r (m) (paper: 1.5 mm)", default: 1.5e-3}
@@ -145,7 +145,7 @@ properties:
       phi_bin: {type: number, exclusiveMinimum: 0, description: "radial bin width of phi(r) (in d_small)", default: 0.05}
       phi_running: {type: number, exclusiveMinimum: 0, description: "running-average width of phi(r) (in d_small)", default: 1.0}
       fabric_rings: {type: array, items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}, description: "normalised radial rings of the fabric histograms", default: [[0, 6.6], [6.6, 13.2], [13.2, 20]]}
-      fabric_bins: {type: integer, minimum: 2, description: "angle bins over (-90, 90] degrees", default: 36}
+      fabric_bins: {type: integer, minimum: 2, description: "angle bins over (-90, 90] degrees: the storage grid; the checks and Fig. 20 regroup it (shearcell_analysis.fabric.rule_bin_width)", default: 36}
       fabric_partners: {enum: [all, disks], description: "contacts counted in the fabric tensor: all (walls and bumps too) or disk-disk only", default: all}
       fabric_reading: {enum: [time_mean_tensor, snapshot_axes, contact_normals], description: "what Fig. 20 histograms (docs/workflow.md, Readings): the major axis of each disk's time-averaged tensor (the paper's text), of each snapshot's per-disk tensor, or the contact normals themselves", default: time_mean_tensor}
       fabric_weight: {enum: [none, force], description: "each contact's n (x) n counted once, or weighted by its |f_n| (the stress-like tensor)", default: none}
