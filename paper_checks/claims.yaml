@@ -1339,12 +1339,12 @@ claims:
     section: "V"
     figure: 20b
     paper: "Farther outside, the distribution is more homogeneous … A homogenous distribution outside the shear zone as in Fig. 20(b) is due to the missing influence of both dilation and geometrical order due to a wall."
-    quantity: {name: fabric_contrast_ratio, args: {study: reference, ring: 1, against: [0], bin_width: rule, noise: poisson}}
-    relation: {type: at_most, bound: 1.0, strict: true}
+    quantity: {name: fabric_contrast_excess, args: {study: reference, ring: 1, against: [0], bin_width: rule, noise: poisson}}
+    relation: {type: at_most, bound: 0.0, strict: true}
     tolerance_reason: >-
       The spread of the ring 6.6 < r < 13.2 histogram, less its Poisson noise, below that of the
-      shear zone's (rule homogeneous): the sentence sets Fig. 20(b) against the shear zone of the
-      sentence before it; the outer ring's structure is fabric_outer_peaks's.
+      shear zone's (rule homogeneous), a sign: the sentence sets Fig. 20(b) against the shear
+      zone of the sentence before it; the outer ring's structure is fabric_outer_peaks's.
     freedoms:
       - {name: against, kind: comparison, fixed_by: "A homogenous distribution outside the shear zone as in Fig. 20(b)", at: quantity.args.against, default: [0]}
       - {name: bins, kind: bins, rule: fabric_bins, at: quantity.args.bin_width, default: rule}

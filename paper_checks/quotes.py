@@ -3,6 +3,7 @@ each row of data/experiment.csv whose source is the paper) against a copy of the
 that the user supplies; the paper is not distributed with the project.
 
     python3 -m paper_checks.quotes PAPER.txt [--claims paper_checks/claims.yaml] [--md quotes.md]
+                                   [--experiment paper_checks/data/experiment.csv]
 
 The text may be an OCR of the printed paper: two columns read across, words run together,
 hyphenated line ends, symbols garbled (μ read as u, minus signs dropped). Both sides are reduced
@@ -195,10 +196,11 @@ def main(argv=None) -> int:
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("paper", help="a text file of the paper (e.g. an OCR of the PDF)")
     p.add_argument("--claims", default=str(claims.DEFAULT_CLAIMS))
+    p.add_argument("--experiment", default=str(experiment.DEFAULT_CSV), help="data/experiment.csv")
     p.add_argument("--md", help="write the table here as well")
     a = p.parse_args(argv)
     text = normalise(Path(a.paper).read_text(encoding="utf-8", errors="replace"))
-    items = quotes_of(claims.load(a.claims), experiment.load())
+    items = quotes_of(claims.load(a.claims), experiment.load(Path(a.experiment)))
     lines, bad = report(items, text)
     out = "\n".join(lines) + "\n"
     if a.md:

@@ -1,5 +1,5 @@
 """How many verdicts would two independent full runs disagree on, at a given seed count?
-(issue #9; docs/statistics.md, "How many seeds").
+(docs/statistics.md, "How many seeds").
 
 For each check, the measurement of the results given (its numbers and their standard errors
 from the seeds, as the checker computes them) stands in for the truth. A run with f times as

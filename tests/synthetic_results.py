@@ -181,6 +181,7 @@ def reduced_run(amplitude=0.5, decay=1.0, floor=1e-5, spin_amp=0.3, layered=True
         p = np.stack([_laplace_pdf(bins, c, w) for c, w in zip(centres[v], widths[v])])
         ds[f"pdf_{v}"] = _attrs(xr.DataArray(p, dims=("r_pdf", f"bin_{v}")), "1", f"pdf of {v}")
     ds["fabric_angle_hist"] = _attrs(xr.DataArray(hist, dims=("ring", "angle")), "deg-1", "fabric orientation")
+    ds["ring_bounds"] = _attrs(xr.DataArray([[0, 6.6], [6.6, 13.2], [13.2, 20.0]], dims=("ring", "nv")), "1", "ring limits in r")
     ds["fabric_count"] = _attrs(xr.DataArray(np.asarray(FABRIC_COUNT, np.int64), dims="ring"), "1", "disks in each ring")
     ds["force_pdf"] = _attrs(xr.DataArray(force, dims="f_bin"), "1", "p(f/<f>)")
     ds["force_pdf"].attrs.update(tail_exponent=-tail, tail_exponent_err=0.02)

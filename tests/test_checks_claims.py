@@ -13,10 +13,17 @@ def doc():
     return claims.load()
 
 
-def test_every_digest_claim_is_covered(doc):
+def test_every_claim_of_the_paper_is_stated_placed_and_covered(doc):
+    """The claims carry their text and their place in the paper in the file, keyed by number,
+    and every one has a check."""
+    keys = set(doc["paper_claims"])
+    assert keys == set(range(1, 16)) | {"experiment"}
+    for n, c in doc["paper_claims"].items():
+        assert c["text"] and c["section"], n
     covered = {c["claim"] for c in doc["claims"]}
-    assert set(range(1, 16)) <= covered
-    assert "experiment" in covered
+    assert covered == keys
+    for c in doc["claims"]:
+        assert c["section"], c["id"]
 
 
 def test_every_claim_names_a_registered_quantity_and_relation(doc):
@@ -48,12 +55,36 @@ def test_experimental_references_resolve(doc):
             experiment.value(ref)
 
 
-def test_experiment_csv_holds_only_stated_values_with_provenance():
+def test_experiment_csv_holds_only_stated_values_with_provenance(doc):
+    """A value stated in the paper carries the paper's words, which a check quotes too (so the
+    quote checker verifies them); an outside source is labelled as one and quotes nothing of the
+    paper."""
     rows = experiment.load()
     assert {r["id"] for r in rows} == {"vt_pdf_peak_r1_rest", "vt_pdf_peak_r1_moving", "phi_transition"}
+    quoted = " ".join(c.get("paper", "") for c in doc["claims"])
     for r in rows:
-        assert r["method"] == "stated in text"
         assert r["source"] and r["digitised_by"]
+        if r["method"] == "stated in the paper":
+            assert r["quote"] and r["quote"] in quoted, r["id"]
+        else:
+            assert r["method"] == "outside source (not in the paper)" and not r["quote"], r["id"]
+    howell = next(r for r in rows if r["id"] == "phi_transition")
+    assert howell["method"].startswith("outside source") and "Howell" in howell["source"]
+
+
+def test_a_row_of_an_outside_source_cannot_pose_as_the_paper(tmp_path):
+    import csv
+    rows = [dict(r) for r in experiment.load()]
+    for r in rows:
+        if r["id"] == "phi_transition":
+            r["method"] = "stated in the paper"        # the row as it was: "stated in text", no quote
+    bad = tmp_path / "experiment.csv"
+    with open(bad, "w", newline="", encoding="utf-8") as f:
+        w = csv.DictWriter(f, fieldnames=experiment.COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+    with pytest.raises(ValueError, match="quotes no words"):
+        experiment.load(bad)
 
 
 def test_compare_profile_chi():
@@ -72,8 +103,10 @@ def test_compare_profile_chi():
 def test_bad_claims_file_is_rejected(tmp_path):
     bad = tmp_path / "claims.yaml"
     bad.write_text("defaults: {n_sigma: 2, n_sigma_reason: 'two standard errors'}\n"
-                   "claims:\n- {id: x, claim: 1, figure: '1', paper: 'abc', "
-                   "quantity: {name: nope}, relation: {type: close}, tolerance_reason: 'because of reasons'}\n")
+                   "paper_claims: {}\nfigures: {}\nrules: {}\n"
+                   "claims:\n- {id: x, claim: 1, section: II, figure: '1', paper: 'abc', "
+                   "quantity: {name: nope}, relation: {type: close}, tolerance_reason: 'because of reasons', "
+                   "freedoms: [{name: bound, kind: bound, fixed_by: 'the words of the paper'}]}\n")
     with pytest.raises(ValueError, match="unknown quantity"):
         claims.load(bad)
     # a claim without its tolerance's reason, valid otherwise: refused for that reason alone

@@ -43,7 +43,7 @@ def test_checks_files_carry_the_claims(tmp_path):
     assert [c["status"] for c in doc["claim_summary"]][:2] == ["reproduced", "not reproduced"]
     text = md.read_text()
     assert "1 of 5 claims reproduced" in text and "## Claims" in text
-    assert "| 2 | 2 | 1 | 1 | 0 | 0 | not reproduced | b2 |" in text
+    assert "| 2 | 2 | 1 | 1 | 0 | 0 | not reproduced | — | b2 | — |" in text
 
 
 def write(path, records, source="x"):

@@ -27,7 +27,7 @@ def paper_like(tmp_path_factory):
 
 def test_writes_both_files(paper_like):
     by_id, doc, md = paper_like
-    assert doc["schema"] == "shearcell-paper-checks/2"
+    assert doc["schema"] == "shearcell-paper-checks/3"
     assert doc["summary"]["total"] == len(by_id)
     assert md.startswith("# Paper checks")
     for cid in by_id:
@@ -44,10 +44,12 @@ def test_paper_like_world_passes_what_it_was_built_to_pass(paper_like):
                      "steady_reference_shear_zone", "phi_0834_blocked", "phi_0784_no_shear"]
     for cid in expected_pass:
         assert by_id[cid]["verdict"] == "PASS", (cid, by_id[cid])
-    # no claim broke on a well-formed input
+    # no claim broke on a well-formed input; the base study's one revolution after the first
+    # cannot show a steady state, by the rule
     internal = [c for c in by_id.values() if c["verdict"] == "NOT COMPUTABLE"
-                and not c["id"].startswith("exp_fig")]
+                and not c["id"].startswith("exp_fig") and c["id"] != "steady_base_far_field"]
     assert internal == []
+    assert "whole revolutions" in by_id["steady_base_far_field"]["reason"]
 
 
 def kernel_derived():

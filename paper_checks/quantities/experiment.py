@@ -33,7 +33,7 @@ def pdf_curve(res, study, var, r_pdf, select=None):
 
 
 @quantity("shear_transition_phi")
-def shear_transition_phi(res, study="phi", r_range=None, at=None, threshold=0.1, reference=None, top=0.811):
+def shear_transition_phi(res, study="phi", r_range=(0.0, 1.0), at=None, threshold=0.1, reference=None, top=0.811):
     """Packing fraction (the study's phi axis) halfway between the densest run that does not
     shear and the loosest run above it that does, among the runs at phi <= top (the jammed side
     above is another transition). A run shears when its v_t in the band r_range (or at r = at)
@@ -41,7 +41,7 @@ def shear_transition_phi(res, study="phi", r_range=None, at=None, threshold=0.1,
     run at phi_ref. The error is half the gap between the two (a grid's resolution)."""
     dim = res.param_dim(study)
     phis = sorted(res.param_values(study))
-    level = lambda p: band_value(res, {"study": study, "select": {dim: p}}, r_range, at)[0]
+    level = lambda p: band_value(res, {"study": study, "select": {dim: p}}, None if at is not None else r_range, at)[0]
     bar = threshold
     if reference is not None:
         ref = level(reference)

@@ -131,11 +131,12 @@ def contrast(y, samples, noise):
     return float(np.sign(c2) * np.sqrt(abs(c2)))
 
 
-@quantity("fabric_contrast_ratio")
-def fabric_contrast_ratio(res, study, ring, against, bin_width="rule", noise="poisson"):
-    """Relative spread of the ring's histogram over the smallest of the `against` rings'
-    (< 1: more homogeneous than each of them). All rings on one width; the samples behind each
-    histogram are all seeds' (the histogram is their mean)."""
+@quantity("fabric_contrast_excess")
+def fabric_contrast_excess(res, study, ring, against, bin_width="rule", noise="poisson"):
+    """Relative spread of the ring's histogram less the smallest of the `against` rings'
+    (< 0: more homogeneous than each of them). All rings on one width; the samples behind each
+    histogram are all seeds' (the histogram is their mean). A difference, not a ratio: with the
+    noise removed a ring's spread can be zero or below (signed, see `contrast`)."""
     rings = [ring] + list(against)
     w = width_for(res, study, rings, bin_width)
     ds = res.study(study)
@@ -146,7 +147,4 @@ def fabric_contrast_ratio(res, study, ring, against, bin_width="rule", noise="po
         return contrast(y, samples_per_seed(res, study, r) * seeds, noise)
     c = one(ring)
     others = {r: one(r) for r in against}
-    low = min(others.values())
-    if low <= 0:
-        raise NotComputable(f"a comparison ring's spread is within its Poisson noise: {others}")
-    return Scalar(c / low, 0.0, {"ring": c, "against": others, "bin_width": w, "noise": noise})
+    return Scalar(c - min(others.values()), 0.0, {"ring": c, "against": others, "bin_width": w, "noise": noise})
