@@ -77,6 +77,15 @@ def test_a_sentence_broken_by_the_other_column_is_found(text):
     assert quotes.check_quote(q, text)[0] == quotes.FOUND
 
 
+def test_a_sentence_whose_end_the_ocr_put_before_its_start_is_found():
+    """Across a page, a two-column OCR can read a sentence's end (top of the next column) before
+    its start: both runs of its words are found, in two pieces."""
+    start, end = "A steep decrease within the shear zone can be found", "whereas the decrease more outside is much slower."
+    page = quotes.normalise(f"{end} {RIGHT} {LEFT} {start} and then another line of text.")
+    status, parts = quotes.check_quote(f"{start} {end}", page)
+    assert status == quotes.FOUND and parts[0][1].pieces == 2
+
+
 def test_an_outside_source_a_paraphrase_and_a_changed_number_are_not_the_papers(text):
     outside = "Howell, Behringer and Veje: a continuous transition at packing fraction 0.776"
     assert quotes.check_quote(outside, text)[0] == quotes.NOT_FOUND
