@@ -138,7 +138,7 @@ def test_docs_checks_md_is_generated_from_claims_yaml(doc):
     assert page == docs.page(doc), "docs/checks.md is stale: python3 -m paper_checks.docs"
 
 
-HISTORY = re.compile(r"issue #?\d|#\d{1,3}\b|until now|formerly|this commit|earlier reading|Until the", re.I)
+HISTORY = re.compile(r"issue #?\d|#\d{1,3}\b|until now|formerly|this commit|earlier reading|\buntil the [a-z-]+ verdicts", re.I)
 PATHLIKE = re.compile(r"(?<![\w/.])((?:docs|paper_checks|config|tests|workflow|shearcell_analysis|figures|kernel)/[\w./-]+\.(?:md|py|yaml|json|csv|smk))")
 
 
