@@ -9,7 +9,7 @@ studies, options, out = parse(__doc__)
 ds = studies["reference"]
 x, p = ds["f_bin"].values, ds["force_pdf"].values
 lo, hi = TAIL_WINDOW
-k, k_err, n, _ = tail_fit_log_bins(x, p, lo, hi)
+k, k_err, n, x_last = tail_fit_log_bins(x, p, lo, hi)
 fig, axes = plt.subplots(1, 2, figsize=(9, 3.8), constrained_layout=True)
 xx = np.linspace(0, hi, 200)
 for ax, semilog in zip(axes, (False, True)):
@@ -19,10 +19,10 @@ for ax, semilog in zip(axes, (False, True)):
     for rate, ls in ((0.6, "--"), (1.05, ":")):
         ax.plot(xx, np.exp(-rate * xx), ls, color="0.4", label=f"exp(-{rate:g} x)")
     if np.isfinite(k):
-        # the fitted line through the tail's bins, drawn over its window
+        # the fitted line through the tail's bins, drawn over the bins it used
         sel = (x >= lo) & (x <= hi) & (p > 0)
         c = np.mean(np.log(p[sel]) + k * x[sel])
-        xt = np.linspace(lo, hi, 100)
+        xt = np.linspace(lo, x_last, 100)
         ax.plot(xt, np.exp(c - k * xt), "-", color="C3",
                 label=f"fit on [{lo:g}, {hi:g}]: exponent {-k:.2f} ± {k_err:.2f} ({n} bins)")
     if semilog:

@@ -59,9 +59,11 @@ rule checks:
     params:
         python=PYTHON,
     threads: 1
+    # every check judged again under each alternative of its chosen freedoms (docs/checks.md):
+    # a couple of hundred evaluations, each with its seed jackknife
     resources:
         mem_mb=1000,
-        runtime=10,
+        runtime=30,
     shell:
         "{params.python} -m paper_checks --results results --out {output.json}.partial"
         " --md {output.md}.partial > {log} 2>&1"
