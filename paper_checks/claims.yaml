@@ -461,7 +461,7 @@ rules:
   almost_constant:
     kind: bound
     words: ["almost constant"]
-    text: ["Outside it is almost constant."]
+    text: ["The solid line in Fig. 17 is an average of the oscillations and shows the dilatancy in the shear zone more clearly. Outside it is almost constant."]
     rule: >-
       Almost constant: the running mean of φ over 2 d (which averages the layering out, as the
       paper's solid line does) varies by at most 3% of its mean, about the size of the dilatancy
