@@ -41,7 +41,8 @@ which ensemble. Each such degree of freedom is listed with its check (`freedoms`
 checks table reports and the claims count) and then under each alternative of each chosen
 freedom, one freedom at a time with the others at their defaults, by the same quantity, relation
 and seed errors (paper_checks/robustness.py). A verdict is **robust** when every alternative
-gives it too; otherwise the column lists the alternatives that flip it and what they give. An
+gives it too; otherwise the column lists the alternatives that flip it and what they give (an
+alternative that cannot be computed, e.g. a band past a small cell's gap, counts as one). An
 alternative that is a reading (a reduction of another config, `config/readings/NAME.yaml`) is
 judged on that reading's results tree when `--reading NAME=DIR` gives one, and is otherwise
 listed as not run: such a verdict is not called robust. A claim is reproduced when every check
