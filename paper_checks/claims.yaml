@@ -134,7 +134,7 @@ rules:
   # ---- what "shears", "unchanged", "comparable", "homogeneous" mean ------------------------
   shears:
     kind: bound
-    words: ["shearing takes place", "shearing of the granulate", "hardly any shearing", "no shearing", "blocked"]
+    words: ["shearing takes place", "considerable shearing", "hardly any shearing", "no shearing", "blocked"]
     text:
       - "a considerable shearing of the granulate takes place"
       - "it is too dense so that hardly any shearing takes place"
@@ -292,11 +292,6 @@ rules:
       A comparison of our run with its own closed form is held to the accuracy of the run (its
       snapshot spacing, its regularisation): not a reading of the paper.
   # ---- single words, each fixed once --------------------------------------------------------
-  sliding_bound:
-    kind: bound
-    words: ["v_t < 1"]
-    text: ["Note that v_t < 1 close to the inner wall"]
-    rule: "v_t = 1 is the wheel's own speed; '< 1' is the bound the text states. The freedom is where (rule first_layer)."
   exponential_straightness:
     kind: bound
     words: ["an exponential decrease"]
@@ -314,7 +309,8 @@ rules:
     rule: >-
       The noise level is where Fig. 9(b) draws the experiment's points of the static outer area,
       10⁻⁵ … 10⁻⁴ on its semilog axis (the text gives no number); comparable (rule comparable)
-      is within a factor 3 of that range: 3.3×10⁻⁶ … 3×10⁻⁴.
+      is within a factor 3 of that range: 3.3×10⁻⁶ … 3×10⁻⁴. Alternatives: the factors 2 and 10
+      of rule comparable, and at most the drawn points' upper end, 10⁻⁴.
   crossing:
     kind: comparison
     words: ["the curves in Fig. 5 cross at r = 6"]
@@ -325,11 +321,6 @@ rules:
       r ∈ [0, 15]; r = 6 is stated without error, and the profiles meet at a shallow angle
       sampled every ~0.4 d: ±2 d. Alternatives: the other pairs of Fig. 5's curves, ±1 and ±3,
       and the search to r = 18.
-  considerable:
-    kind: bound
-    words: ["considerable shearing"]
-    text: ["a considerable shearing of the granulate takes place"]
-    rule: "Considerable shearing is shearing (rule shears)."
   weak:
     kind: bound
     words: ["weak dependence"]
@@ -450,14 +441,6 @@ rules:
       ± 0.35.
     default: 0.25
     alternatives: [0.15, 0.35]
-  dilatancy_bands:
-    kind: band
-    words: ["lowest near the inner shearing wheel"]
-    text: ["The density is lowest near the inner shearing wheel."]
-    rule: >-
-      The shear zone (rule shear_zone) against the outside (rule outer_region), the shear zone
-      from r = 1: its first diameter is depleted by the wall's excluded area alone, sheared or
-      not.
   almost_constant:
     kind: bound
     words: ["almost constant"]
@@ -517,14 +500,6 @@ rules:
       next that does; its error is half the bracket, counted once (a grid's resolution, not a
       standard error). ±0.01 for the packing-fraction definitions (the paper's 0.811 is 0.8038
       geometrically, and the experiment counts its own way). Alternative: ±0.02.
-  seeds:
-    kind: ensemble
-    words: []
-    text: []
-    rule: >-
-      Every seed the study point has, pooled; an INCONCLUSIVE verdict reports the seeds that
-      would decide it. How often two seed sets disagree: python3 -m paper_checks.stability;
-      two of them side by side: python3 -m paper_checks.compare.
 
 claims:
 
@@ -688,10 +663,9 @@ claims:
       - {name: band, kind: band, rule: outer_region, at: quantity.args.r_range, default: [8.0, 18.0]}
       - name: comparable
         kind: bound
-        rule: comparable
+        rule: noise_level
         at: [relation.lo, relation.hi]
         default: [3.3e-6, 3.0e-4]
-        reason: "the factor 3 of rule comparable around the noise level 10⁻⁵ … 10⁻⁴"
         alternatives:
           - [5.0e-6, 2.0e-4]
           - [1.0e-6, 1.0e-3]
@@ -759,7 +733,7 @@ claims:
     paper: "Note that even with very low Coulomb friction (μ = 0.05) a considerable shearing of the granulate takes place mostly due to the rough surface of the inner ring."
     quantity: {name: vt_band, args: {src: {study: mu, select: {mu: 0.05}}, r_range: [0.0, 1.0]}}
     relation: {type: at_least, bound: 0.1}
-    tolerance_reason: "'Considerable shearing' is shearing (rules considerable, shears): the first layer moves at ≥ 10% of the wall speed."
+    tolerance_reason: "'Considerable shearing' is shearing (rule shears): the first layer moves at ≥ 10% of the wall speed."
     freedoms:
       - name: where
         kind: band
@@ -1224,7 +1198,7 @@ claims:
     relation: {type: at_most, bound: 0.0, strict: true}
     tolerance_reason: "Mean φ in the shear zone below that outside: a sign."
     freedoms:
-      - {name: inner band, kind: band, rule: shear_zone, at: quantity.args.inner, default: [1.0, 4.0], reason: "from r = 1 (rule dilatancy_bands): the first diameter is depleted by the wall's excluded area alone"}
+      - {name: inner band, kind: band, rule: shear_zone, at: quantity.args.inner, default: [1.0, 4.0], reason: "from r = 1: the first diameter is depleted by the wall's excluded area alone, sheared or not"}
       - {name: outer band, kind: band, rule: outer_region, at: quantity.args.outer, default: [8.0, 18.0]}
 
   - id: phi_r_flat_outside

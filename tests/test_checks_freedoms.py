@@ -34,6 +34,11 @@ def test_every_check_lists_its_freedoms_and_every_chosen_one_has_a_rule(doc):
     assert freedoms.problems(doc) == []
 
 
+def test_every_rule_fixes_some_check(doc):
+    used = {fr["rule"] for c in doc["claims"] for fr in c["freedoms"] if "rule" in fr}
+    assert set(doc["rules"]) == used
+
+
 def test_a_default_that_is_not_what_the_check_does_is_refused(doc):
     d = copy.deepcopy(doc)
     c = by_id(d, "mu_outside_order")
@@ -46,7 +51,7 @@ def test_a_default_that_is_not_what_the_check_does_is_refused(doc):
     fr["rule"] = "nowhere"
     assert any("unknown rule" in p for p in freedoms.problems(d))
     d = copy.deepcopy(doc)
-    fr = next(f for f in by_id(d, "reference_far_field_noise")["freedoms"] if f["name"] == "comparable")
+    fr = next(f for f in by_id(d, "rms_comparable_in_shear_zone")["freedoms"] if f["name"] == "comparable")
     del fr["reason"]
     assert any("without a reason" in p for p in freedoms.problems(d))
 
