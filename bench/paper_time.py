@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Where the whole paper's time goes (issue #8; docs/speed.md, "The whole paper").
+"""Where the whole paper's time goes (docs/speed.md, "The whole paper").
 
 Reads what a full run (`snakemake --cores N figures`) leaves behind:
   .snakemake/log/<newest>.snakemake.log   when each job started and finished (the DAG's wall time)
@@ -13,78 +13,14 @@ on the same machine (bench/lammps_race.py --json, or --lammps-ns).
                                        [--race race.json | --lammps-ns NS] [--json out.json]
 """
 import argparse
-import csv
-import datetime as dt
 import json
-import re
 import sys
 from collections import defaultdict
 from pathlib import Path
 
-STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")
-RULE = re.compile(r"^(?:local)?(?:checkpoint )?rule (\S+):$")
-JOBID = re.compile(r"^\s+jobid: (\d+)$")
-FINISHED = re.compile(r"^Finished job (\d+)\.$")
-DONE = re.compile(r"done, (\d+) steps in ([0-9.]+) s \(([0-9.]+) ns per particle-step\)")
-
-
-def parse_snakemake_log(path):
-    """Jobs as {jobid: {"rule", "start", "end"}} (datetimes); and the first and last stamp."""
-    jobs, now, rule, first, last = {}, None, None, None, None
-    for line in Path(path).read_text().splitlines():
-        m = STAMP.match(line)
-        if m:
-            now = dt.datetime.strptime(m.group(1), "%a %b %d %H:%M:%S %Y")
-            first = first or now
-            last = now
-            continue
-        m = RULE.match(line)
-        if m:
-            rule = m.group(1)
-            continue
-        m = JOBID.match(line)
-        if m and rule:
-            jobs[int(m.group(1))] = {"rule": rule, "start": now, "end": None}
-            rule = None
-            continue
-        m = FINISHED.match(line)
-        if m and int(m.group(1)) in jobs:
-            jobs[int(m.group(1))]["end"] = now
-    return jobs, first, last
-
-
-def union_seconds(intervals):
-    total, end = 0.0, None
-    for a, b in sorted(intervals):
-        if end is None or a > end:
-            total += (b - a).total_seconds()
-            end = b
-        elif b > end:
-            total += (b - end).total_seconds()
-            end = b
-    return total
-
-
-def read_benchmarks(root):
-    out = {}
-    for p in sorted((root / "results" / "benchmarks" / "simulate").glob("*.tsv")):
-        with open(p) as fh:
-            rows = list(csv.DictReader(fh, delimiter="\t"))
-        if rows:
-            r = rows[-1]
-            out[p.stem] = {"s": float(r["s"]), "cpu_time": float(r.get("cpu_time") or "nan")}
-    return out
-
-
-def read_kernel_logs(root):
-    out = {}
-    for p in sorted((root / "logs" / "simulate").glob("*.log")):
-        hits = DONE.findall(p.read_text(errors="replace"))
-        if hits:
-            steps, secs, ns = hits[-1]
-            out[p.stem] = {"steps": int(steps), "kernel_s": float(secs), "ns": float(ns),
-                           "particle_steps": float(secs) * 1e9 / float(ns)}
-    return out
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from workflow.lib.runlog import (parse_snakemake_log, read_benchmarks, read_kernel_logs,  # noqa: E402
+                                 union_seconds)
 
 
 def lammps_ns(args):
