@@ -81,12 +81,14 @@ def read_benchmark(path):
 
 
 def read_benchmarks(root, rule="simulate"):
-    """{job name: {"s", "cpu_time"}} of results/benchmarks/<rule>/*.tsv."""
+    """{job: {"s", "cpu_time"}} of results/benchmarks/<rule>/**/*.tsv, the job named by its
+    file's path below the rule's folder, less .tsv (the run id for `simulate`)."""
     out = {}
-    for p in sorted((Path(root) / "results" / "benchmarks" / rule).glob("*.tsv")):
+    base = Path(root) / "results" / "benchmarks" / rule
+    for p in sorted(base.rglob("*.tsv")):
         b = read_benchmark(p)
         if b:
-            out[p.stem] = b
+            out[str(p.relative_to(base))[: -len(".tsv")]] = b
     return out
 
 

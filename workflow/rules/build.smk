@@ -9,6 +9,8 @@ rule build_kernel:
         "build/bin/shearcell",
     log:
         "logs/build/kernel.log",
+    benchmark:
+        "results/benchmarks/build_kernel/kernel.tsv"
     # not workflow.cores: under --cluster without --cores it is unset and stops the workflow;
     # locally Snakemake caps this at --cores, on a cluster it is the job's --cpus-per-task
     threads: min(os.cpu_count() or 1, 8)

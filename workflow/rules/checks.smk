@@ -37,6 +37,8 @@ rule checks_stop_run:
         "results/checks/bottom_stop/run.h5",
     log:
         "logs/checks/stop_run.log",
+    benchmark:
+        "results/benchmarks/checks_stop_run/bottom_stop.tsv"
     threads: 1
     resources:
         mem_mb=200,
@@ -56,6 +58,8 @@ rule checks:
         md="results/checks.md",
     log:
         "logs/checks.log",
+    benchmark:
+        "results/benchmarks/checks/checks.tsv"
     params:
         python=PYTHON,
     threads: 1

@@ -16,6 +16,8 @@ rule figure:
         stem=lambda wildcards, output: output.pdf[: -len(".pdf")],
     log:
         "logs/figures/fig{n}.log",
+    benchmark:
+        "results/benchmarks/figure/fig{n}.tsv"
     threads: 1
     resources:
         mem_mb=2000,

@@ -46,6 +46,8 @@ rule xdmf:
         python=PYTHON,
     log:
         "logs/xdmf/{path}.log",
+    benchmark:
+        "results/benchmarks/xdmf/{path}.tsv"
     wildcard_constraints:
         path=r"runs/[0-9a-f]{12}-s[0-9]+|checks/[a-z_]+",
     threads: 1

@@ -16,6 +16,8 @@ rule page:
         profile=config["profile"],
     log:
         "logs/page.log",
+    benchmark:
+        "results/benchmarks/page/index.tsv"
     resources:
         mem_mb=500,
         runtime=5,

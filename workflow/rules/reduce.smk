@@ -13,6 +13,8 @@ rule reduce_run:
         profile=config["profile"],
     log:
         "logs/reduce/{run_id}.log",
+    benchmark:
+        "results/benchmarks/reduce_run/{run_id}.tsv"
     threads: 1
     resources:
         mem_mb=config["resources"]["reduce_mem_mb"],
@@ -31,6 +33,8 @@ rule make_study:
         study=study_description,
     log:
         "logs/studies/{study}.log",
+    benchmark:
+        "results/benchmarks/make_study/{study}.tsv"
     threads: 1
     resources:
         mem_mb=2000,
