@@ -1,4 +1,4 @@
-# The speed/accuracy trade of the kernel's numerics (docs/accuracy.md, issue #8):
+# The speed/accuracy trade of the kernel's numerics (docs/accuracy.md):
 #   snakemake --cores all tradeoff
 #   snakemake --cores all tradeoff --configfile config/smoke.yaml --config tradeoff_config=config/tradeoff_smoke.yaml
 # Results: results/tradeoff/tradeoff.{json,md}, the figure results/tradeoff/tradeoff.{png,pdf}.
