@@ -158,7 +158,7 @@ def publish(numbers_json, root=ROOT, gallery=False):
     src = Path(numbers_json).resolve()
     doc = json.loads(src.read_text())
     old = load_numbers(root) if (root / NUMBERS).exists() else {}
-    doc["published"] = {"from": str(src), "date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")}
+    doc["published"] = {"date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")}
     if gallery:
         figures = src.parent / "figures"
         for n in doc.get("figures", {}):

@@ -10,7 +10,10 @@ from workflow.lib.page import caption
 
 sm = snakemake  # noqa: F821
 figures = {n: {"caption": caption(f["script"]), **f} for n, f in sm.params.figures.items()}
-doc = collect(".", config_files=sm.params.config_files, profile=sm.params.profile, cores=sm.params.cores,
+# the config files as the command line named them, relative to the checkout when inside it
+configs = [os.path.relpath(c) if os.path.abspath(c).startswith(os.getcwd() + os.sep) else c
+           for c in sm.params.config_files]
+doc = collect(".", config_files=configs, profile=sm.params.profile, cores=sm.params.cores,
               revision=git_revision(), figures=figures)
 out = Path(sm.output[0])
 tmp = out.with_name(out.name + ".partial")
