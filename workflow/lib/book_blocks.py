@@ -45,7 +45,8 @@ def main_job_line(m):
         return "no simulation in this run"
     wall = f"{_hours(m.get('wall_s'))} wall on {m.get('cores') or '?'} cores, " if m.get("wall_s") else ""
     share = f", the kernel {m['kernel_share']:.0%} of it" if m.get("kernel_share") is not None else ""
-    return f"{m['simulations']} simulations: {wall}{m['cpu_h']:.1f} CPU-hours{share}"
+    cpu = f"{m['cpu_h']:.1f} CPU-hours" if m["cpu_s"] >= 5400 else f"{m['cpu_s'] / 60:.0f} CPU-minutes"
+    return f"{m['simulations']} simulations: {wall}{cpu}{share}"
 
 
 def race_line(r):
@@ -123,7 +124,8 @@ def _main_job(m):
              f"| {m['simulations']} | {_hours(m.get('wall_s'))} | {m.get('cores') or '—'} | {m['cpu_s']:.0f} s | "
              f"{m['kernel_cpu_s']:.0f} s | {_pct(m.get('kernel_share'))} | {m['particle_steps']:.3g} | "
              f"{_ns(m.get('ns_per_particle_step_cpu'))} |", "",
-             "CPU time by rule (Snakemake's benchmark files, results/benchmarks/):", "",
+             "CPU time by rule, from Snakemake's benchmark files (results/benchmarks/): the CPU time and the "
+             "kernel's share count the jobs that wrote one.", "",
              "| rule | CPU s |", "|---|---|"]
     lines += [f"| `{rule}` | {s:.0f} |" for rule, s in sorted(m["cpu_s_by_rule"].items(), key=lambda kv: -kv[1])]
     if m.get("snakemake_log"):
