@@ -133,7 +133,7 @@ def describe(est):
         return head + "."
     if est.wall_s is None:
         return f"{head}; no time estimate: {est.missing}."
-    return (f"{head}: about {_duration(est.wall_s)} of wall time on {est.cores} cores, "
+    return (f"{head}: about {_duration(est.wall_s)} of wall time on {est.cores} free cores, "
             f"{_duration(est.core_s)} of CPU ({est.particle_steps:.2g} particle-steps at {est.ns:.3g} ns, "
             f"{est.ns_source}; relaxation and shear, not the compression, reductions or figures).")
 
