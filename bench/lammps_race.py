@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The same state raced against LAMMPS (issue #8; docs/speed.md, "shearcell against LAMMPS").
+"""The same state raced against LAMMPS (docs/speed.md, "shearcell against LAMMPS").
 
 1. Takes a prepared, sheared state of the reference cell (2911 disks): snapshot FRAME of
    --state RUN.h5, or, by default, a state this script prepares with the kernel

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""How the kernel's cost grows with the number of disks (issue #8; docs/speed.md, "Scaling").
+"""How the kernel's cost grows with the number of disks (docs/speed.md, "How the cost grows with N").
 
 Cells of N disks in a wider annulus at the same packing fraction (the paper's phi = 0.811,
 Table II species in the reference ratio, the reference inner ring, turning at 0.1 s-1),

@@ -13,9 +13,8 @@ profile: paper
 # seed_offset + k; a study may set its own `seeds`. A second full run with another seed_offset
 # (e.g. --config seed_offset=100) draws another seed set.
 # 8 seeds per 2-revolution point, 6 for the 6-revolution reference and reversed runs (which
-# average 5 revolutions and cost 2.7 short runs each), chosen by python3 -m
-# paper_checks.stability: two full runs at 4 and 3 judge 1.6 claims differently on average, at
-# 8 and 6 0.7, at 16 and 12 0.2 (README "Seeds behind the verdicts"; docs/statistics.md §5).
+# average 5 revolutions), chosen by python3 -m paper_checks.stability: how many claims two full
+# runs would judge differently at each seed count is in docs/statistics.md §5.
 seeds: 8
 seed_offset: 0
 
@@ -150,7 +149,7 @@ reduce:
   forces: {start: 62.8, end: 122.8, spacing: 0.1}
   steady: {start: 62.8, end: null, spacing: 0.2}
   # vt_mean_far: v_t over every revolution after the first, i.e. revolutions 2-6 (1500
-  # snapshots) of the reference run, for its far field (issue #9); = vt_mean for 2-revolution runs
+  # snapshots) of the reference run, for its far field; = vt_mean for 2-revolution runs
   far_field: {start: 62.8, end: null, spacing: 0.2}
   steady_blocks: 5
   error_blocks: 10

@@ -15,7 +15,7 @@ each pointing by HDF5 hyperslab into the run file's H5MD datasets (docs/data-for
   time                /particles/disks/position/time[k]           (the grid's <Time>, s)
 
 Each disk is one Polyvertex point; in ParaView show them with the "Point Gaussian"
-representation scaled by `radius` (docs/viewing.md, or `paraview --script=tools/paraview_disks.py`).
+representation scaled by `radius` (docs/viewing.md, or `paraview --script=workflow/scripts/paraview_disks.py`).
 The file name inside is relative ("run.h5"), so the pair can be moved together.
 """
 import argparse
