@@ -1,5 +1,5 @@
 """config/readings/*.yaml: each reading is an overlay on config/paper.yaml that validates, plans,
-and changes what it says it changes (docs/workflow.md, "Readings of the paper, tested")."""
+and changes what it says it changes (docs/readings.md)."""
 from pathlib import Path
 
 import pytest

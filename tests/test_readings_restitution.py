@@ -1,4 +1,4 @@
-"""The e_n reading (docs/workflow.md, Readings): can gamma_n be chosen so that the head-on
+"""The e_n reading (docs/readings.md): can gamma_n be chosen so that the head-on
 collision itself, under the paper's normal law, rebounds with Table II's e_n = 0.3 or Fig. 6's
 e_n = 0.2? No: with the dissipative force dropped wherever the total would attract, the spring
 returns the energy still stored at that moment, and the rebound never falls below ~0.30 for any

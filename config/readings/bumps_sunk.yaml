@@ -2,7 +2,7 @@
 # quarter of each 1 mm bump's diameter stands in the gap). The paper's Fig. 2b does not say where
 # the bump centres sit; the default (paper.yaml) puts them on the ring (half of each bump in the gap).
 #   snakemake --cores 2 checks --configfile config/paper.yaml config/readings/bumps_sunk.yaml
-# Outcome (docs/workflow.md, "Readings of the paper, tested").
+# Outcome (docs/readings.md).
 kernel:
   walls:
     inner: {bump_offset: -0.0005}

@@ -147,12 +147,12 @@ properties:
       fabric_rings: {type: array, items: {type: array, items: {type: number}, minItems: 2, maxItems: 2}, description: "normalised radial rings of the fabric histograms", default: [[0, 6.6], [6.6, 13.2], [13.2, 20]]}
       fabric_bins: {type: integer, minimum: 2, description: "angle bins over (-90, 90] degrees", default: 36}
       fabric_partners: {enum: [all, disks], description: "contacts counted in the fabric tensor: all (walls and bumps too) or disk-disk only", default: all}
-      fabric_reading: {enum: [time_mean_tensor, snapshot_axes, contact_normals], description: "what Fig. 20 histograms (docs/workflow.md, Readings): the major axis of each disk's time-averaged tensor (the paper's text), of each snapshot's per-disk tensor, or the contact normals themselves", default: time_mean_tensor}
+      fabric_reading: {enum: [time_mean_tensor, snapshot_axes, contact_normals], description: "what Fig. 20 histograms (docs/readings.md): the major axis of each disk's time-averaged tensor (the paper's text), of each snapshot's per-disk tensor, or the contact normals themselves", default: time_mean_tensor}
       fabric_weight: {enum: [none, force], description: "each contact's n (x) n counted once, or weighted by its |f_n| (the stress-like tensor)", default: none}
       force_bins: {type: integer, minimum: 2, description: "log bins of p(f/<f>)", default: 40}
       force_range: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "range of f/<f> for the log bins", default: [1.0e-3, 20]}
       force_tail_from: {type: number, exclusiveMinimum: 0, description: "f/<f> above which the tail is fitted", default: 1.0}
-      force_partners: {enum: [disks, all], description: "contacts of p(f/<f>): disk-disk only, or with the ring and bump contacts (docs/workflow.md, Readings)", default: disks}
+      force_partners: {enum: [disks, all], description: "contacts of p(f/<f>): disk-disk only, or with the ring and bump contacts (docs/readings.md)", default: disks}
       force_r_range: {type: [array, "null"], items: {type: number}, minItems: 2, maxItems: 2, description: "only contacts whose disk lies at lo <= r < hi (null: all disks)", default: null}
       packing_snapshots: {type: integer, minimum: 0, description: "snapshots of the kinematics window at which the sheared packing state (Z, load-bearing fraction, ring loads) is measured; 0: only the compressed state", default: 30}
       stress_snapshot: {type: number, minimum: 0, description: "time (s after shear start) of the Fig. 19 snapshot; the nearest contact snapshot is used", default: 62.8}
