@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Remakes the README's two viewing images from the smoke profile's reference run:
+# Remakes the two viewing images of docs/viewing.md from the smoke profile's reference run:
 #   docs/gallery/movie_frame.png  one frame of `snakemake movies` (workflow/scripts/movie.py)
 #   docs/gallery/paraview.png     ParaView 5.11 with that snapshot's run.xdmf open (GUI, under Xvfb)
 # Needs ffmpeg, paraview, python3-paraview, xvfb (./install.sh --tests). Usage: tools/gallery.sh [TIME]
