@@ -46,3 +46,14 @@ def test_the_scan_sees_what_it_looks_for(tmp_path, monkeypatch):
     monkeypatch.setattr(scan, "ROOT", tmp_path)
     monkeypatch.setattr(scan, "checkout", lambda: (("docs/a.md",), frozenset({"docs/a.md", "docs"})))
     assert scan.missing_paths("docs/a.md") == [(1, "docs/b.md"), (1, "workflow/rules/*.smk")]
+
+
+def test_the_readme_indexes_every_page_of_the_book():
+    """README.md's "The book" has one row per page of docs/, and a page it names exists or is
+    one another branch adds (book_scan.PATHS_KNOWN)."""
+    text = (scan.ROOT / "README.md").read_text()
+    book = text[text.index("## The book"):]
+    rows = set(scan.re.findall(r"^\| \[docs/([\w.-]+\.md)\]\(docs/\1\) \| .+ \|$", book, scan.re.M))
+    pages = {p.name for p in (scan.ROOT / "docs").glob("*.md")}
+    assert pages <= rows, f"pages without a line in README.md's index: {sorted(pages - rows)}"
+    assert len((scan.ROOT / "README.md").read_text().splitlines()) <= 150
