@@ -32,12 +32,12 @@ rule stability:
 
 
 rule numbers:
-    # Last of `all`: every job it reads the times of has finished (the page waits for the
-    # figures and simulations, the sidecars for the runs).
+    # After every job whose time it reads: the figures wait for the simulations and reductions,
+    # the sidecars for the runs. Not after the page, so that editing the page reruns only it.
     input:
         checks="results/checks.json",
         stability="results/stability.json",
-        page="results/index.md",
+        figure_files=FIGURE_FILES,
         viewers=VIEWER_FILES,
         figures=list(FIGURE_SCRIPTS.values()),
         code=["workflow/lib/numbers.py", "workflow/lib/runlog.py"],

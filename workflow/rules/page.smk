@@ -16,8 +16,6 @@ rule page:
         profile=config["profile"],
     log:
         "logs/page.log",
-    benchmark:
-        "results/benchmarks/page/index.tsv"
     resources:
         mem_mb=500,
         runtime=5,
