@@ -51,7 +51,7 @@ def test_estimate_from_the_kernels_validate_and_a_recorded_speed(tmp_path):
     assert e.core_s == pytest.approx(sum(steps.values()) * 1e-8)
     assert e.wall_s == pytest.approx(max(steps["bbbb-s1"], 2e7) * 1e-8)
     text = est.describe(e)
-    assert "3 simulations (the plan has 5)" in text and "on 2 cores" in text and est.ENV_NS in text
+    assert "3 simulations (the plan has 5)" in text and "on 2 free cores" in text and est.ENV_NS in text
 
 
 def test_the_recorded_speed_comes_from_the_books_numbers(tmp_path):
