@@ -28,11 +28,7 @@ HISTORY = [re.compile(p, re.I) for p in (
 
 # The files others own, with the number of lines that still match: each owner's branch cleans
 # its own. A file cleaned must leave this table, a new match anywhere fails.
-HISTORY_KNOWN = {
-    "kernel/tests/CMakeLists.txt": 1, "kernel/tests/test_config.cpp": 1, "kernel/tests/test_extremes.cpp": 1,
-    "kernel/tests/test_snapshots.cpp": 1, "kernel/tests/test_subnormal.cpp": 1,
-    "paper_checks/claims.yaml": 1, "paper_checks/stability.py": 1,
-}
+HISTORY_KNOWN = {}
 
 REPO_TOP = ("kernel", "workflow", "docs", "config", "tests", "shearcell_analysis", "paper_checks", "figures",
             "bench", "tools", "examples", "cmake", ".ci")
@@ -42,16 +38,10 @@ TOP_FILES = re.compile(r"(?<![\w./-])(README\.md|install\.sh|test\.sh|CMakeLists
 OUTSIDE = [re.compile(p) for p in (r"(?<![\w/])shared/", r"\bDIGEST\b", r"COORDINATION\.md", r"\.\./shared",
                                      r"/work/(?:main|runs|wt)\b")]
 # The files others own that still name something outside the repository, with their counts.
-OUTSIDE_KNOWN = {
-    "paper_checks/README.md": 1, "paper_checks/claims.yaml": 5, "paper_checks/report.py": 2,
-    "shearcell_analysis/contract.py": 1,
-    # the claims' notes as the checker wrote them into the recorded run: gone with the next
-    # `python3 -m workflow.lib.book publish` after paper_checks drops them
-    "docs/results.md": 4, "docs/data/numbers.json": 4,
-}
+OUTSIDE_KNOWN = {}
 # Paths named before the branch that adds them lands: docs/checks.md (the checks' page) and the
 # jammed reading's files.
-PATHS_KNOWN = {"README.md": 2, "docs/jammed.md": 3, "workflow/lib/jamming_report.py": 1}
+PATHS_KNOWN = {}
 
 
 @functools.lru_cache(maxsize=None)
@@ -93,7 +83,7 @@ def _candidates(token):
     if t.endswith("]") and "[" not in t:
         t = t.rstrip("]")
     t = t.replace("&lt;", "<").replace("&gt;", ">")
-    t = re.sub(r"<[^>]*>?|\{[^}]*\}?|\[[^\]]*\]|NN|\bN\b|…", "*", t)
+    t = re.sub(r"<[^>]*>?|\{[^}]*\}?|\[[^\]]*\]|NN|\bN\b|\b[A-Z]{2,}\b(?=\.)|…", "*", t)
     return t
 
 

@@ -143,27 +143,5 @@ def test_docs_checks_md_is_generated_from_claims_yaml(doc):
     assert page == docs.page(doc), "docs/checks.md is stale: python3 -m paper_checks.docs"
 
 
-HISTORY = re.compile(r"issue #?\d|#\d{1,3}\b|until now|formerly|this commit|earlier reading|\buntil the [a-z-]+ verdicts", re.I)
-PATHLIKE = re.compile(r"(?<![\w/.])((?:docs|paper_checks|config|tests|workflow|shearcell_analysis|figures|kernel)/[\w./-]+\.(?:md|py|yaml|json|csv|smk))")
-
-
-def paper_checks_files():
-    return [p for p in (REPO / "paper_checks").rglob("*") if p.is_file() and "__pycache__" not in p.parts]
-
-
-def test_paper_checks_refers_to_nothing_outside_the_repository():
-    """No file of paper_checks points to a file a clone does not have (the paper's digest lived
-    outside), and every path it names exists."""
-    for p in paper_checks_files():
-        text = p.read_text(encoding="utf-8")
-        assert "shared/" not in text and "DIGEST" not in text and "../" not in text, p
-        for path in PATHLIKE.findall(text):
-            if re.search(r"/[A-Z]+\.", path):         # a placeholder: config/readings/NAME.yaml
-                continue
-            assert (REPO / path).exists(), f"{p.relative_to(REPO)} names {path}"
-
-
-def test_paper_checks_speaks_of_itself_as_it_is():
-    for p in paper_checks_files() + [REPO / "docs" / "checks.md", REPO / "docs" / "fails.md"]:
-        for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1):
-            assert not HISTORY.search(line), f"{p.relative_to(REPO)}:{n}: {line.strip()}"
+# That paper_checks, like the rest of the tree, names nothing outside the repository, no path
+# that does not exist and no history: tests/test_book_standalone.py.

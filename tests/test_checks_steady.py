@@ -11,6 +11,7 @@ import xarray as xr
 import synthetic_results as synthetic
 from paper_checks import checker, claims
 from paper_checks.results import Results
+from shearcell_analysis.contract import write_dataset
 from shearcell_analysis.studies import make_study
 
 DEFAULTS = {"n_sigma": 2, "n_sigma_reason": "test"}
@@ -36,7 +37,7 @@ def _reduced(path, drift, seed, noise=0.0, level=0.15, block_revolutions=1.0):
     ds["vt_block"] = (("block", "r"), block, {"units": "1", "long_name": "v_t per block"})
     ds["block_start"] = ("block", REVOLUTION * (1 + block_revolutions * b), {"units": "s", "long_name": "block start"})
     ds.attrs["config"] = json.dumps({**synthetic.config(), "seed": seed})
-    ds.to_netcdf(path, engine="h5netcdf")
+    write_dataset(ds, path, "test")
     return str(path)
 
 
@@ -47,7 +48,7 @@ def _world(root, drifts, noise=0.0, block_revolutions=1.0):
     desc = {"name": "reference", "figures": [], "description": "", "parameter": None,
             "values": [None], "run_ids": [[f"ref-s{k}" for k in range(len(drifts))]],
             "seeds": [[k + 1 for k in range(len(drifts))]]}
-    make_study(paths, desc).to_netcdf(root / "studies" / "reference.nc", engine="h5netcdf")
+    write_dataset(make_study(paths, desc), root / "studies" / "reference.nc", "test")
     return Results(root)
 
 

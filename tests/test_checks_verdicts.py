@@ -5,6 +5,7 @@ import xarray as xr
 
 from paper_checks import checker, report
 from paper_checks.results import Results
+from shearcell_analysis.contract import write_dataset
 
 DEFAULTS = {"n_sigma": 2, "n_sigma_reason": "test"}
 
@@ -22,7 +23,7 @@ def write_study(root, level, err_per_point=0.03, seeds=3, aggregated=True):
             ds[v].attrs["seed_aggregate"] = "mean" if v == "vt_mean" else "standard error"
     if seeds is not None:
         ds["seed_count"] = ((), seeds)
-    ds.to_netcdf(root / "studies" / "reference.nc", engine="h5netcdf")
+    write_dataset(ds, root / "studies" / "reference.nc", "test")
     return Results(root)
 
 
@@ -91,7 +92,7 @@ def _reduced(path, level, block_err=1e-4, seed=1):
     ds["vt_mean"] = ("r", np.full(r.size, level), {"units": "1", "long_name": "v_t"})
     ds["vt_mean_err"] = ("r", np.full(r.size, block_err), {"units": "1", "long_name": "block error"})
     ds.attrs["config"] = json.dumps({"seed": seed})
-    ds.to_netcdf(path, engine="h5netcdf")
+    write_dataset(ds, path, "test")
     return str(path)
 
 
@@ -105,7 +106,7 @@ def _study(root, name, points, par=None):
         paths += [_reduced(root / f"{name}_{value}_{k}.nc", lv, seed=k + 1) for k, lv in enumerate(levels)]
     desc = {"name": name, "figures": [], "description": "", "parameter": par,
             "values": [v for v, _ in points], "run_ids": ids, "seeds": seeds}
-    make_study(paths, desc).to_netcdf(root / "studies" / f"{name}.nc", engine="h5netcdf")
+    write_dataset(make_study(paths, desc), root / "studies" / f"{name}.nc", "test")
     return Results(root)
 
 

@@ -7,6 +7,7 @@ import xarray as xr
 
 from shearcell_analysis import pool
 from shearcell_analysis.contract import open_dataset
+from shearcell_analysis.contract import write_dataset
 from shearcell_analysis.studies import make_study
 
 PAR = {"name": "mu", "units": "1", "long_name": "Coulomb coefficient"}
@@ -18,7 +19,7 @@ def _reduced(path, level, seed):
     ds["vt_mean"] = ("r", np.full(r.size, level), {"units": "1", "long_name": "v_t"})
     ds["vt_mean_err"] = ("r", np.full(r.size, 1e-4), {"units": "1", "long_name": "block error"})
     ds.attrs["config"] = json.dumps({"seed": seed})
-    ds.to_netcdf(path, engine="h5netcdf")
+    write_dataset(ds, path, "test")
 
 
 def _root(root, offset, levels, values=(0.5, 1.0)):
@@ -39,7 +40,7 @@ def _root(root, offset, levels, values=(0.5, 1.0)):
                 paths.append(str(root / "reduced" / f"{rid}.nc"))
         desc = {"name": name, "figures": [5], "description": name, "parameter": PAR if name == "mu" else None,
                 "values": vals, "run_ids": ids, "seeds": seeds}
-        make_study(paths, desc).to_netcdf(root / "studies" / f"{name}.nc", engine="h5netcdf")
+        write_dataset(make_study(paths, desc), root / "studies" / f"{name}.nc", "test")
     return root
 
 

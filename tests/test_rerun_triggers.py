@@ -29,8 +29,9 @@ def sealed_h5(path):
 
 
 def up_to_date(workdir):
-    """Every output of `all` made (empty stand-ins; sealed run files), then `--touch`ed in DAG
-    order, so the DAG has nothing to do."""
+    """Every output of `all` made (empty stand-ins; sealed stand-ins for the files the workflow
+    checks for damage while the DAG is built: run, reduced and study files), then `--touch`ed in
+    DAG order, so the DAG has nothing to do."""
     res = snakemake(["--summary", "--cores", "1", "all", *SMOKE], workdir)
     assert res.returncode == 0, res.stderr[-3000:]
     files = [line.split("\t")[0] for line in res.stdout.splitlines()[1:] if "\t" in line]
@@ -40,7 +41,7 @@ def up_to_date(workdir):
     for f in files:
         p = workdir / f
         p.parent.mkdir(parents=True, exist_ok=True)
-        if f.endswith("run.h5"):
+        if f.startswith("results/") and f.endswith((".h5", ".nc")):
             sealed_h5(p)
         else:
             p.write_text("s\n1\n" if f.endswith(".tsv") else "")

@@ -1,5 +1,5 @@
 """Faults of the workflow, for real: a SIGKILL of the whole workflow mid-simulation (then the
-next run says what to type, resumes the kernel from its checkpoint and finishes with the same
+same command again clears what it left, resumes the kernel from its checkpoint and finishes with the same
 bytes as an uninterrupted run), and a damaged result file (found by its checksum, moved aside
 and simulated again)."""
 import os
@@ -56,14 +56,11 @@ def test_sigkill_of_the_workflow_then_the_next_run_finishes_byte_identical(tmp_p
     proc.wait()
     assert not (work / run_h5[0]).exists() and ckpt.exists()
 
-    # the next run says what to type ...
+    # the same command again, nothing typed in between: the lock and the markers the killed
+    # workflow left are cleared, and the kernel resumes from its last checkpoint
     res = snakemake(args(KERNEL), work)
-    assert res.returncode != 0
-    assert "--unlock" in res.stdout + res.stderr, (res.stdout + res.stderr)[-3000:]
-    assert snakemake([*args(KERNEL), "--unlock"], work).returncode == 0
-    # ... and then needs nothing more: the kernel resumes from its checkpoint
-    res = snakemake(args(KERNEL), work)
-    assert res.returncode == 0, res.stderr[-3000:]
+    assert res.returncode == 0, (res.stdout + res.stderr)[-3000:]
+    assert "killed workflow" in res.stdout + res.stderr
     log = (work / "logs/simulate" / (run_h5[0].split("/")[2] + ".log")).read_text()
     assert "resuming from" in log, log[-2000:]
     got = outputs(work)

@@ -11,7 +11,7 @@ include(GoogleTest)
 gtest_discover_tests(shearcell_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The core library passes on to its users only what its headers need: Eigen is the
-# neighbour test's alone (issue #11). The generated file lists shearcell_core's interface.
+# neighbour test's alone. The generated file lists shearcell_core's interface.
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/shearcell_core_interface.txt
      CONTENT "$<TARGET_PROPERTY:shearcell_core,INTERFACE_LINK_LIBRARIES>")
 add_test(NAME Build.CoreLibraryDoesNotPassOnEigen

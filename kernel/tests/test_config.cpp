@@ -103,7 +103,7 @@ TEST(Cli, MalformedJsonExitsTwo) {
   EXPECT_EQ(WEXITSTATUS(status), 2);
 }
 
-// The t_c/dt bound and the damping check hold for every pair the scene can form (#10):
+// The t_c/dt bound and the damping check hold for every pair the scene can form:
 // explicit masses, every species pair, disk-wall and disk-bump contacts.
 namespace {
 json two_particles(double m0, json contact = json::object(), json walls = nullptr) {

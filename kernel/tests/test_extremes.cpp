@@ -1,4 +1,4 @@
-// The numerics at the extremes of issue #8 (docs/accuracy.md, "The extremes"): for each, the
+// The numerics at their extremes (docs/accuracy.md, "The extremes"): for each, the
 // run either stays stable and gives a physically sane result, asserted here as the physics
 // expected (energy never grows with dissipation on, e_n against the exact law, a stopped
 // disk's stopping time, |f_t| <= mu f_n, no disk outside the cell), or it stops with a clear

@@ -1,6 +1,6 @@
 // Every snapshot the config schedules is in the file, at its time: the last one may fall on
 // the end of shear (the schedule check allows it), a step the stepping loop never stands on;
-// before the fix such a run wrote a file with one snapshot fewer than its schedule, silently.
+// a file one snapshot short of its schedule would be silently wrong.
 #include <gtest/gtest.h>
 
 #include <cmath>

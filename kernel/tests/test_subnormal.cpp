@@ -1,4 +1,4 @@
-// A packing at rest must not run on subnormal numbers (issue #8; docs/speed.md).
+// A packing at rest must not run on subnormal numbers (docs/speed.md).
 //
 // Below v_reg the regularised bottom friction multiplies a resting disk's velocity by
 // (1 - mu_b g dt / v_reg) each step, so the velocity decays geometrically into the
