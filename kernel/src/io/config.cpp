@@ -9,18 +9,12 @@
 #include "io/json_reader.hpp"
 #include "io/keys.hpp"
 #include "numerics/integrators.hpp"
+#include "numerics/number_text.hpp"
 #include "run/scene.hpp"
 
 namespace shearcell {
 
 namespace {
-
-std::string fmt(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
 
 constexpr double kMaxBumps = 1.0e7;      // per ring
 // Steps a run may take: step * dt is then exact to the last bit of the time (2^53).
@@ -34,8 +28,8 @@ constexpr double kMaxGridCells = 134217728.0;  // 2^27
 void check_run_size(Config& c, const Schedule& s) {
   const double steps = std::ceil(s.end / c.dt);
   if (!(steps <= kMaxSteps))
-    throw ConfigError("numerics.dt: the run lasts " + fmt(s.end) + " s (protocol.* and the fill) and dt = " + fmt(c.dt) +
-                      " s (from contact.k_n, the masses and numerics.tc_over_dt, or given): " + fmt(steps) +
+    throw ConfigError("numerics.dt: the run lasts " + number_text(s.end) + " s (protocol.* and the fill) and dt = " + number_text(c.dt) +
+                      " s (from contact.k_n, the masses and numerics.tc_over_dt, or given): " + number_text(steps) +
                       " steps, more than 2^53; make dt larger or the run shorter");
   double n = 0, rmax = 0;
   for (const auto& sp : c.species) rmax = std::max(rmax, sp.diameter / 2);
@@ -45,13 +39,13 @@ void check_run_size(Config& c, const Schedule& s) {
   // positions, velocities, spins: five doubles per disk and snapshot, held until the file is written
   const double bytes = 40.0 * n * c.snap_count;
   if (!(bytes <= std::ldexp(1.0, 48)))
-    throw ConfigError("output.snapshots.count: " + std::to_string(c.snap_count) + " snapshots of " + fmt(n) +
-                      " disks would take " + fmt(bytes / std::ldexp(1.0, 30)) + " GiB");
+    throw ConfigError("output.snapshots.count: " + std::to_string(c.snap_count) + " snapshots of " + number_text(n) +
+                      " disks would take " + number_text(bytes / std::ldexp(1.0, 30)) + " GiB");
   const double cells = std::pow(std::ceil(2 * s.extent / (2 * rmax + c.skin)), 2);
   if (!(cells <= kMaxGridCells))
     throw ConfigError(std::string(c.particles.empty() ? "walls.outer.radius" : "particles[].position") +
-                      ": the region the disks can reach is " + fmt(2 * s.extent) + " m across, " + fmt(cells) +
-                      " neighbour cells of " + fmt(2 * rmax + c.skin) + " m, more than " + fmt(kMaxGridCells));
+                      ": the region the disks can reach is " + number_text(2 * s.extent) + " m across, " + number_text(cells) +
+                      " neighbour cells of " + number_text(2 * rmax + c.skin) + " m, more than " + number_text(kMaxGridCells));
   c.derived["steps"] = static_cast<std::int64_t>(steps);
   c.derived["shear_start"] = s.shear_start;
 }
@@ -83,13 +77,13 @@ static void check_relations(Config& c) {
     // as many bumps as the spacing fits around the ring (model/walls.cpp), at most kMaxBumps
     const double bumps = 2 * M_PI * (r.radius + r.bump_offset) / r.bump_spacing;
     if (r.bump_radius > 0 && !(bumps <= kMaxBumps))
-      fail(std::string(name) + ".bump_spacing", fmt(r.bump_spacing) + " m puts " + fmt(bumps) + " bumps on the ring, more than " +
-                                                   fmt(kMaxBumps));
+      fail(std::string(name) + ".bump_spacing", number_text(r.bump_spacing) + " m puts " + number_text(bumps) + " bumps on the ring, more than " +
+                                                   number_text(kMaxBumps));
     if (std::abs(r.bump_offset) > r.bump_radius)
-      fail(std::string(name) + ".bump_offset", "must lie within +-bump_radius, got " + fmt(r.bump_offset));
+      fail(std::string(name) + ".bump_offset", "must lie within +-bump_radius, got " + number_text(r.bump_offset));
   }
   if (c.outer.radius <= c.inner.radius)
-    fail("walls.outer.radius", "must exceed inner.radius (" + fmt(c.inner.radius) + ")");
+    fail("walls.outer.radius", "must exceed inner.radius (" + number_text(c.inner.radius) + ")");
   scene_of(c).check(c);
   c.law.k_t = c.alpha * c.law.k_n;
   if (const std::string why = tangential_check(c.laws, c.law); !why.empty()) throw ConfigError(why);
@@ -99,7 +93,7 @@ static void check_relations(Config& c) {
   for (const auto& s : c.species) dmax = std::max(dmax, s.diameter);
   if (c.lattice_spacing < dmax * (1 - 1e-12))
     fail("fill.lattice_spacing",
-         "must be >= the largest diameter (" + fmt(dmax) + " m), or the lattice starts with overlaps");
+         "must be >= the largest diameter (" + number_text(dmax) + " m), or the lattice starts with overlaps");
   const double w = std::max(std::abs(c.inner.omega), std::abs(c.outer.omega));
   if (c.shear_time == 0) {
     if (w == 0) fail("protocol.shear_time", "missing value: no ring rotates, so revolutions are undefined");
@@ -108,7 +102,7 @@ static void check_relations(Config& c) {
     c.shear_revolutions = w > 0 ? c.shear_time * w / (2 * M_PI) : 0;
   }
   if (c.near_skin > c.skin)
-    fail("numerics.near_skin", "must be at most numerics.skin (" + fmt(c.skin) + " m), got " + fmt(c.near_skin) +
+    fail("numerics.near_skin", "must be at most numerics.skin (" + number_text(c.skin) + " m), got " + number_text(c.near_skin) +
                                    ": the near list is selected from the table");
 }
 
@@ -181,12 +175,12 @@ static void derive(Config& c) {
   for (const ContactPair& p : pairs) {
     const std::string key = p.report ? damping_key : p.key;
     if (const std::string why = collision_check(c.laws, c.law, p.m_eff); !why.empty())
-      throw ConfigError(key + ": " + why + " for " + p.name + " (m_eff = " + fmt(p.m_eff) + " kg)");
+      throw ConfigError(key + ": " + why + " for " + p.name + " (m_eff = " + number_text(p.m_eff) + " kg)");
     if (!p.report) continue;
     const Collision f = formula_collision(c.laws, c.law, p.m_eff, v);
     const Collision ex = exact_collision(c.laws, c.law, p.m_eff, v);
     if (!std::isfinite(ex.t_c))
-      throw ConfigError(key + ": gamma_n = " + fmt(c.law.gamma_n) + " kg/s: a head-on collision of " + p.name +
+      throw ConfigError(key + ": gamma_n = " + number_text(c.law.gamma_n) + " kg/s: a head-on collision of " + p.name +
                         " never separates");
     reported[p.name] = {{"m_eff", p.m_eff}, {"t_c", f.t_c}, {"e_n", f.e_n}, {"t_c_exact", ex.t_c}, {"e_n_exact", ex.e_n}};
   }
@@ -211,26 +205,26 @@ static void derive(Config& c) {
   const std::string integ = integrator_name(c.integrator);
   if (c.dt == 0) {
     if (c.tc_over_dt < floor)
-      throw ConfigError("numerics.tc_over_dt: " + fmt(c.tc_over_dt) + " is below " + fmt(floor) +
+      throw ConfigError("numerics.tc_over_dt: " + number_text(c.tc_over_dt) + " is below " + number_text(floor) +
                         ", the least t_c/dt the " + integ + " integrator resolves (docs/accuracy.md)");
     c.dt = tc / c.tc_over_dt;
   } else {
     c.tc_over_dt = tc / c.dt;
     if (c.tc_over_dt < floor)
-      throw ConfigError("numerics.dt: t_c/dt = " + fmt(c.tc_over_dt) + " (t_c of " + tc_pair +
-                        (shortest ? ", m_eff = " + fmt(shortest->m_eff) + " kg, its lighter mass set by " + shortest->key
+      throw ConfigError("numerics.dt: t_c/dt = " + number_text(c.tc_over_dt) + " (t_c of " + tc_pair +
+                        (shortest ? ", m_eff = " + number_text(shortest->m_eff) + " kg, its lighter mass set by " + shortest->key
                                   : std::string()) +
-                        ") is below " + fmt(floor) + ", the least the " + integ + " integrator resolves; use dt <= " +
-                        fmt(tc / floor) + (shortest ? " or a heavier disk" : ""));
+                        ") is below " + number_text(floor) + ", the least the " + integ + " integrator resolves; use dt <= " +
+                        number_text(tc / floor) + (shortest ? " or a heavier disk" : ""));
   }
   if (c.snap_count > 0 && c.snap_interval < c.dt)
-    throw ConfigError("output.snapshots.interval: " + fmt(c.snap_interval) +
-                      " s is shorter than dt = " + fmt(c.dt) + " s");
+    throw ConfigError("output.snapshots.interval: " + number_text(c.snap_interval) +
+                      " s is shorter than dt = " + number_text(c.dt) + " s");
   if (c.snap_count > 0 && c.snap_start + (c.snap_count - 1) * c.snap_interval > c.shear_time * (1 + 1e-12))
-    throw ConfigError("output.snapshots: the last snapshot (" + fmt(c.snap_start + (c.snap_count - 1) * c.snap_interval) +
-                      " s after the start of shear) is after the end of shear (" + fmt(c.shear_time) + " s)");
+    throw ConfigError("output.snapshots: the last snapshot (" + number_text(c.snap_start + (c.snap_count - 1) * c.snap_interval) +
+                      " s after the start of shear) is after the end of shear (" + number_text(c.shear_time) + " s)");
   if (c.observables_interval < c.dt)
-    throw ConfigError("output.observables_interval: shorter than dt = " + fmt(c.dt) + " s");
+    throw ConfigError("output.observables_interval: shorter than dt = " + number_text(c.dt) + " s");
 
   c.derived["pairs"] = reported;
   c.derived["gamma_n"] = c.law.gamma_n;

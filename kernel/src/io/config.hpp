@@ -70,7 +70,7 @@ struct Config {
   double skin = 0;             // resolved: 0.1 d_small
   double near_skin = 0;        // resolved: skin / 40
   double max_overlap_fraction = 0.5;
-  int threads = 1;             // numerics.threads: chunks of the force pass (run/threads.hpp)
+  int threads = 1;             // numerics.threads: chunks of the force pass (numerics/chunks.hpp)
 
   double snap_start = 62.8, snap_interval = 0.2;
   int snap_count = 300;

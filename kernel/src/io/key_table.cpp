@@ -9,6 +9,7 @@
 #include "io/config.hpp"
 #include "io/json_reader.hpp"
 #include "io/keys.hpp"
+#include "numerics/number_text.hpp"
 
 namespace shearcell {
 
@@ -56,19 +57,12 @@ std::vector<const Key*> elements_of(const Key& list) {
   return out;
 }
 
-std::string fmt(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
-
 bool nullable(const Key& k) { return k.def == Key::Default::Derived || k.def == Key::Default::Absent; }
 
 // "> 0", ">= 5", "in (0, 1]", "<= 3"; empty without bounds.
 std::string range_text(const Key& k) {
   auto f = [&](double x) {
-    return k.type == KeyType::Integer ? std::to_string(static_cast<std::int64_t>(x)) : fmt(x);
+    return k.type == KeyType::Integer ? std::to_string(static_cast<std::int64_t>(x)) : number_text(x);
   };
   if (k.has_lo && k.has_hi)
     return "in " + std::string(k.lo_open ? "(" : "[") + f(k.lo) + ", " + f(k.hi) + (k.hi_open ? ")" : "]");
@@ -91,7 +85,7 @@ void check_unknown(const json& obj, const std::string& table_prefix, const std::
     const std::string tpath = table_prefix.empty() ? it.key() : table_prefix + "." + it.key();
     const std::string shown = shown_prefix.empty() ? it.key() : shown_prefix + "." + it.key();
     const Key* k = find_key(tpath);
-    if (!k || (k->type == KeyType::Object && false)) throw ConfigError(shown + ": unknown key");
+    if (!k) throw ConfigError(shown + ": unknown key");
     if (k->type == KeyType::Object && it->is_object()) check_unknown(*it, tpath, shown);
     if (k->type == KeyType::List && it->is_array())
       for (std::size_t i = 0; i < it->size(); ++i)
@@ -128,7 +122,7 @@ void read_one(JsonReader& r, const Key& k, Config& c, std::size_t i, const std::
   switch (k.type) {
     case KeyType::Number: {
       const double x = r.number(n, 0);
-      if (!in_range(k, x)) r.fail(n, "must be " + range_text(k) + ", got " + fmt(x));
+      if (!in_range(k, x)) r.fail(n, "must be " + range_text(k) + ", got " + number_text(x));
       k.set(c, i, x);
       return;
     }

@@ -1,5 +1,6 @@
 #include "run/scene_couette.hpp"
 
+#include "numerics/number_text.hpp"
 #include "run/interrupt.hpp"
 
 #include <algorithm>
@@ -18,13 +19,6 @@ constexpr double kPaperPhi = 0.811;  // the paper's phi for Table II's 2511 + 40
 // Table II's disk area over its annulus: the geometric phi the paper calls 0.811.
 const double kTableIIPhi = (2511 * M_PI * 7.42e-3 * 7.42e-3 / 4 + 400 * M_PI * 8.99e-3 * 8.99e-3 / 4) /
                            (M_PI * (0.2524 * 0.2524 - 0.1032 * 0.1032));
-
-std::string fmt(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
 
 std::vector<std::pair<double, double>> lattice_in_annulus(double a, double rmin, double rmax) {
   std::vector<std::pair<double, double>> pts;
@@ -92,9 +86,9 @@ Fill plan_fill(const Config& c, std::size_t n, bool keep_sites) {
     // the square of lattice points the listing walks, bounded (and its row counts fit an int)
     const double walked = (2 * std::ceil(rmax / (a * std::sqrt(3.0) / 2)) + 3) * (2 * std::ceil(rmax / a) + 3);
     if (!(walked <= kMaxLatticeWalk))
-      throw ConfigError("walls.outer.radius: the lattice fill (spacing fill.lattice_spacing = " + fmt(a) + " m) would walk " +
-                        fmt(walked) + " lattice points of a square " + fmt(2 * rmax) + " m across, more than " +
-                        fmt(kMaxLatticeWalk));
+      throw ConfigError("walls.outer.radius: the lattice fill (spacing fill.lattice_spacing = " + number_text(a) + " m) would walk " +
+                        number_text(walked) + " lattice points of a square " + number_text(2 * rmax) + " m across, more than " +
+                        number_text(kMaxLatticeWalk));
     if (sites_at_most(a, rmin, rmax) >= static_cast<double>(n)) {
       check_interrupt("filling the lattice");
       if (!keep_sites) {
@@ -138,8 +132,8 @@ void CouetteScene::check(const Config& c) const {
   const double gap = c.outer.radius - c.inner.radius - inner_reach - outer_reach;
   if (gap < dmax)
     throw ConfigError(std::string(inner_reach >= outer_reach ? "walls.inner.bump_radius" : "walls.outer.bump_radius") +
-                      ": the bumps leave " + fmt(gap) + " m between the rings, less than the largest diameter (" +
-                      fmt(dmax) + " m)");
+                      ": the bumps leave " + number_text(gap) + " m between the rings, less than the largest diameter (" +
+                      number_text(dmax) + " m)");
 }
 
 void CouetteScene::derive(Config& c) const {
@@ -158,9 +152,9 @@ void CouetteScene::derive(Config& c) const {
     for (std::size_t k = 0; k < c.species.size(); ++k) {
       const double want = c.species[k].count * scale;
       if (!(want < kMaxDisks))
-        throw ConfigError("fill.phi: " + fmt(c.phi) + " would need " + fmt(want) + " disks of species[" +
-                          std::to_string(k) + "] (diameter " + fmt(c.species[k].diameter) + " m) between the rings, more than " +
-                          fmt(kMaxDisks));
+        throw ConfigError("fill.phi: " + number_text(c.phi) + " would need " + number_text(want) + " disks of species[" +
+                          std::to_string(k) + "] (diameter " + number_text(c.species[k].diameter) + " m) between the rings, more than " +
+                          number_text(kMaxDisks));
     }
     for (auto& s : c.species) s.count = static_cast<int>(std::lround(s.count * scale));
     area = 0;
@@ -170,16 +164,16 @@ void CouetteScene::derive(Config& c) const {
       count += s.count;
     }
     if (count == 0)
-      throw ConfigError("fill.phi: " + fmt(c.phi) + " leaves no disks (every species count rounds to 0)");
+      throw ConfigError("fill.phi: " + number_text(c.phi) + " leaves no disks (every species count rounds to 0)");
     c.derived["phi_requested"] = c.phi;
   }
   const double phi_geom = area / annulus;
   if (phi_geom > 0.9)
-    throw ConfigError("species: the disks would cover " + fmt(phi_geom) +
+    throw ConfigError("species: the disks would cover " + number_text(phi_geom) +
                       " of the annulus (> 0.9): more disks than fit between the rings");
   if (count == 0) throw ConfigError("species: no disks (every count is 0)");
   if (static_cast<double>(count) >= kMaxDisks)
-    throw ConfigError("species: " + std::to_string(count) + " disks in all, more than " + fmt(kMaxDisks));
+    throw ConfigError("species: " + std::to_string(count) + " disks in all, more than " + number_text(kMaxDisks));
   c.derived["phi_geometric"] = phi_geom;
   c.derived["phi_paper"] = phi_geom * kPaperPhi / kTableIIPhi;
   c.derived["n_disks"] = count;

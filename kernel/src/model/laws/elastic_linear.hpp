@@ -38,7 +38,7 @@ struct LinearSpring {
   static std::string check(const ContactParams& p, double m) {
     const double crit = 2.0 * std::sqrt(p.k_n * m);
     if (p.gamma_n < crit) return "";
-    return "gamma_n = " + law_fmt(p.gamma_n) + " kg/s is at or above critical damping (" + law_fmt(crit) +
+    return "gamma_n = " + number_text(p.gamma_n) + " kg/s is at or above critical damping (" + number_text(crit) +
            "): the paper's t_c = pi / omega has no real omega there, and dt derives from it";
   }
 

@@ -1,8 +1,9 @@
 // What every contact law reads, and what a head-on collision under it gives.
 #pragma once
 #include <cmath>
-#include <sstream>
 #include <string>
+
+#include "numerics/number_text.hpp"
 
 namespace shearcell {
 
@@ -19,13 +20,5 @@ struct Collision {
   double t_c;
   double e_n;
 };
-
-// A number for a message, six significant digits.
-inline std::string law_fmt(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
 
 }  // namespace shearcell
