@@ -9,7 +9,7 @@ import argparse
 import sys
 
 from . import checker, claims, report, robustness
-from .model import FAIL
+from .values import FAIL
 from .results import Results
 
 

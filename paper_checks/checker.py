@@ -12,9 +12,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import experiment
+from . import experiment_data as experiment
 from .intervals import seeds_to_decide
-from .model import INCONCLUSIVE, NOT_COMPUTABLE, NotComputable, Outcome, Profile, ProfilePair, Scalar, Series
+from .values import INCONCLUSIVE, NOT_COMPUTABLE, NotComputable, Outcome, Profile, ProfilePair, Scalar, Series
 from .quantities import QUANTITIES
 from .relations import RELATIONS
 from .results import pick
@@ -238,7 +238,7 @@ DEGENERATE = (ValueError, KeyError, IndexError, ZeroDivisionError, np.linalg.Lin
 def evaluate(claim, res, defaults) -> Outcome:
     try:
         mm = measure(claim, res, defaults)
-        measured, counts, jk_note, k = mm.measured, mm.counts, mm.jk_note, mm.n_sigma
+        measured, counts, jk_note = mm.measured, mm.counts, mm.jk_note
         j = mm.judge()
         needed = projected = None
         if j.verdict == INCONCLUSIVE and not getattr(measured, "resolution", False):

@@ -22,7 +22,7 @@ import argparse
 import json
 import sys
 
-from .model import FAIL, INCONCLUSIVE, NOT_COMPUTABLE, PASS
+from .values import FAIL, INCONCLUSIVE, NOT_COMPUTABLE, PASS
 from .report import _cell, claim_summary, claims_line, seeds_cell, summary, summary_line
 
 

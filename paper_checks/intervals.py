@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-from .model import FAIL, INCONCLUSIVE, PASS
+from .values import FAIL, INCONCLUSIVE, PASS
 
 # the largest seed count the projection looks at; beyond it a check is "not decidable by seeds"
 MAX_SEEDS = 10 ** 6

@@ -191,7 +191,7 @@ def report(items, text) -> tuple[list[str], int]:
 
 
 def main(argv=None) -> int:
-    from . import claims, experiment
+    from . import claims, experiment_data as experiment
     p = argparse.ArgumentParser(prog="paper_checks.quotes", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("paper", help="a text file of the paper (e.g. an OCR of the PDF)")

@@ -13,8 +13,8 @@ import math
 import numpy as np
 
 from .fmt import num, pm
-from .intervals import _width, all_of, any_of, sign_state
-from .model import FAIL, INCONCLUSIVE, PASS, Judgement, NotComputable, Profile, ProfilePair, Scalar, Series
+from .intervals import all_of, any_of, sign_state
+from .values import FAIL, INCONCLUSIVE, PASS, Judgement, NotComputable, Profile, ProfilePair, Scalar, Series
 
 RELATIONS = {}
 

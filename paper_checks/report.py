@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 from collections import Counter
 
-from .model import FAIL, INCONCLUSIVE, NOT_COMPUTABLE, PASS, VERDICTS
+from .values import FAIL, INCONCLUSIVE, NOT_COMPUTABLE, PASS, VERDICTS
 from .robustness import cell as robustness_cell
 
 SCHEMA_ID = "shearcell-paper-checks/3"

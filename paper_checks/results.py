@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .model import NotComputable
+from .values import NotComputable
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from shearcell_analysis import contract  # noqa: E402

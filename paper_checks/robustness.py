@@ -10,7 +10,7 @@ a verdict is not called robust, since not every alternative was judged.
 from __future__ import annotations
 
 from . import checker, freedoms
-from .model import NOT_COMPUTABLE
+from .values import NOT_COMPUTABLE
 
 NOT_RUN = "not run"
 

@@ -33,7 +33,7 @@ from collections import Counter
 import numpy as np
 
 from . import checker, claims
-from .model import FAIL, INCONCLUSIVE, PASS, NotComputable, Profile, ProfilePair, Scalar, Series
+from .values import FAIL, INCONCLUSIVE, PASS, NotComputable, Profile, ProfilePair, Scalar, Series
 from .results import Results
 
 VERDICTS3 = (PASS, INCONCLUSIVE, FAIL)

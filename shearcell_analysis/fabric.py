@@ -8,18 +8,17 @@ direction" means for a moving disk.
 import numpy as np
 
 
-
-def snapshot_fabric(position, contacts_slice, contacts, partners="all"):
-    """Sum of n (x) n per disk for one snapshot: (F_rr, F_rt, F_tt), each [N]."""
+def snapshot_tensor(position, contacts_slice, contacts, partners="all", weight="none"):
+    """Sum of n (x) n per disk for one snapshot, (F_rr, F_rt, F_tt), each [N]; each contact
+    weighted by |f_n| when weight == 'force'. Every contact counts for its disk i; a disk-disk
+    contact also for its partner j (n -> -n leaves n (x) n unchanged)."""
     n_disks = position.shape[0]
-    i = contacts.i[contacts_slice]
-    j = contacts.j[contacts_slice]
+    i, j = contacts.i[contacts_slice], contacts.j[contacts_slice]
     n = contacts.normal[contacts_slice]
+    w = contacts.fn[contacts_slice] if weight == "force" else np.ones(len(i))
     out = np.zeros((3, n_disks))
     disk = contacts.is_kind("disk", contacts_slice)
     own = np.ones_like(disk) if partners == "all" else disk
-    # every contact counts for disk i; a disk-disk contact also for its partner j (n -> -n,
-    # which leaves n (x) n unchanged)
     for who, use in ((i, own), (j, disk)):
         idx = who[use]
         p = position[idx]
@@ -27,7 +26,7 @@ def snapshot_fabric(position, contacts_slice, contacts, partners="all"):
         nr = np.sum(n[use] * er, axis=1)
         nt = er[:, 0] * n[use][:, 1] - er[:, 1] * n[use][:, 0]
         for row, val in enumerate((nr * nr, nr * nt, nt * nt)):
-            out[row] += np.bincount(idx, weights=val, minlength=n_disks)
+            out[row] += np.bincount(idx, weights=w[use] * val, minlength=n_disks)
     return out
 
 
@@ -35,7 +34,7 @@ def mean_fabric(positions, snapshot_ids, contacts, partners="all"):
     """Fabric averaged over the snapshots snapshot_ids: [3, N] (rr, rt, tt)."""
     total = np.zeros((3, positions.shape[1]))
     for k in snapshot_ids:
-        total += snapshot_fabric(positions[k], contacts.snapshot(k), contacts, partners)
+        total += snapshot_tensor(positions[k], contacts.snapshot(k), contacts, partners)
     return total / max(len(snapshot_ids), 1)
 
 
@@ -73,26 +72,6 @@ def angle_histograms(angle, r, rings, bins):
 #   tensor the paper says behaves "qualitatively the same".
 
 FABRIC_READINGS = ("time_mean_tensor", "snapshot_axes", "contact_normals")
-
-
-def snapshot_tensor(position, contacts_slice, contacts, partners="all", weight="none"):
-    """As snapshot_fabric, each contact weighted by |f_n| when weight == 'force'."""
-    n_disks = position.shape[0]
-    i, j = contacts.i[contacts_slice], contacts.j[contacts_slice]
-    n = contacts.normal[contacts_slice]
-    w = contacts.fn[contacts_slice] if weight == "force" else np.ones(len(i))
-    out = np.zeros((3, n_disks))
-    disk = contacts.is_kind("disk", contacts_slice)
-    own = np.ones_like(disk) if partners == "all" else disk
-    for who, use in ((i, own), (j, disk)):
-        idx = who[use]
-        p = position[idx]
-        er = p / np.hypot(p[:, 0], p[:, 1])[:, None]
-        nr = np.sum(n[use] * er, axis=1)
-        nt = er[:, 0] * n[use][:, 1] - er[:, 1] * n[use][:, 0]
-        for row, val in enumerate((nr * nr, nr * nt, nt * nt)):
-            out[row] += np.bincount(idx, weights=w[use] * val, minlength=n_disks)
-    return out
 
 
 def _folded(theta):

@@ -18,8 +18,8 @@ STARTS_A_PROCESS = re.compile(r"\bsubprocess\b|\bcopy_workflow\b|\bsnakemake\(")
 
 
 def pytest_configure(config):
-    config.addinivalue_line("markers", "unit: tests Python code in the test process (seconds); -m unit")
-    config.addinivalue_line("markers", "integration: starts the kernel, the workflow or another program (minutes); "
+    config.addinivalue_line("markers", "unit: tests Python code in the test process, no program started; -m unit")
+    config.addinivalue_line("markers", "integration: starts the kernel, the workflow or another program; "
                             "-m integration")
     config.addinivalue_line("markers", "smoke: runs the smoke workflow end to end with the real kernel (minutes)")
     config.addinivalue_line("markers", "slurm: the smoke workflow through a real local SLURM cluster (~15 min, root); "

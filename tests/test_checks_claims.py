@@ -3,7 +3,7 @@ import re
 
 import pytest
 
-from paper_checks import claims, experiment
+from paper_checks import claims, experiment_data as experiment
 from paper_checks.quantities import QUANTITIES
 from paper_checks.relations import RELATIONS
 
@@ -95,7 +95,7 @@ def test_compare_profile_chi():
     assert n == 3 and chi < 0.1
     chi_off, _ = experiment.compare_profile(r, 0.5 * np.exp(-r) + 0.05, None, rows)
     assert chi_off == pytest.approx(5.0, rel=0.01)
-    from paper_checks.model import NotComputable
+    from paper_checks.values import NotComputable
     with pytest.raises(NotComputable):
         experiment.compare_profile(r, r, None, [{"x": "1", "y": "1", "uncertainty": ""}])
 
@@ -122,7 +122,7 @@ def test_rms_steep_then_slow_reads_fig12_as_drawn(doc):
     of a linear plot passes, a uniform decrease fails, whatever the log-slopes say."""
     import numpy as np
     import xarray as xr
-    from paper_checks.model import FAIL, PASS
+    from paper_checks.values import FAIL, PASS
 
     c = next(c for c in doc["claims"] if c["id"] == "rms_steep_then_slow")
     assert c["quantity"]["args"]["scale"] == "linear" and c["relation"]["bound"] == 2.0

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import synthetic_results as synthetic
-from paper_checks.model import NotComputable
+from paper_checks.values import NotComputable
 from paper_checks.quantities import QUANTITIES
 from paper_checks.quantities.packing import dominant_period
 from paper_checks.quantities.stopping import speed_series, stopping_time

@@ -106,7 +106,7 @@ def test_the_command_line_checks_a_claims_file_and_fails_on_an_unfound_quote(tmp
     doc["rules"] = {}
     good = tmp_path / "good.yaml"
     good.write_text(yaml.safe_dump(doc, allow_unicode=True), encoding="utf-8")
-    from paper_checks import experiment
+    from paper_checks import experiment_data as experiment
     rows = tmp_path / "experiment.csv"
     rows.write_text(",".join(experiment.COLUMNS) + "\n", encoding="utf-8")
     run = lambda claims: subprocess.run([sys.executable, "-m", "paper_checks.quotes", str(paper),
@@ -123,7 +123,7 @@ def test_the_command_line_checks_a_claims_file_and_fails_on_an_unfound_quote(tmp
 
 
 def test_every_text_the_project_attributes_to_the_paper_is_collected():
-    from paper_checks import claims, experiment
+    from paper_checks import claims, experiment_data as experiment
     items = quotes.quotes_of(claims.load(), experiment.load())
     where = {w for w, _ in items}
     assert "claims.yaml fabric_shear_zone_into_rotation" in where

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from paper_checks.intervals import all_of, any_of, seeds_to_decide, sign_state
-from paper_checks.model import FAIL, INCONCLUSIVE, PASS, NotComputable, Profile, ProfilePair, Scalar, Series
+from paper_checks.values import FAIL, INCONCLUSIVE, PASS, NotComputable, Profile, ProfilePair, Scalar, Series
 from paper_checks.relations import RELATIONS, local_maxima
 
 P, F, U = PASS, FAIL, INCONCLUSIVE

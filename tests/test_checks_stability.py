@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from paper_checks import checker, stability
-from paper_checks.model import Profile, ProfilePair, Scalar, Series
+from paper_checks.values import Profile, ProfilePair, Scalar, Series
 from paper_checks.relations import RELATIONS
 
 AT_BOUND = 1 - (0.9545 ** 2 + 2 * 0.02275 ** 2)

@@ -1,7 +1,7 @@
 """Named quantity functions: claims.yaml refers to them by name.
 
 Each takes the Results and the claim's `args` and returns a Scalar, Profile, ProfilePair or
-Series (paper_checks.model), or raises NotComputable with the reason.
+Series (paper_checks.values), or raises NotComputable with the reason.
 """
 QUANTITIES = {}
 

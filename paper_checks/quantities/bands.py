@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model import NotComputable
+from ..values import NotComputable
 from ..results import geometry, profile_arrays
 
 

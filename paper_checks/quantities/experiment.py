@@ -7,8 +7,8 @@ import numpy as np
 from . import quantity
 from .bands import band_value, source_profile
 from .fluctuations import pdf_at
-from .. import experiment
-from ..model import NotComputable, Profile, Scalar
+from .. import experiment_data as experiment
+from ..values import NotComputable, Profile, Scalar
 
 
 @quantity("experiment_profile_distance")

@@ -12,7 +12,7 @@ import numpy as np
 from shearcell_analysis.fabric import regroup, rule_bin_width
 
 from . import quantity
-from ..model import NotComputable, Profile, Scalar
+from ..values import NotComputable, Profile, Scalar
 from ..results import geometry
 
 

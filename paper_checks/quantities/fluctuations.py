@@ -6,7 +6,7 @@ import numpy as np
 
 from . import quantity
 from .bands import log_linear_fit, source_profile
-from ..model import NotComputable, Scalar, Series
+from ..values import NotComputable, Scalar, Series
 
 
 def linear_fit(x, y, lo, hi):

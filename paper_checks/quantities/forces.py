@@ -7,7 +7,7 @@ import numpy as np
 from shearcell_analysis.forces import tail_fit_log_bins
 
 from . import quantity
-from ..model import NotComputable, Scalar
+from ..values import NotComputable, Scalar
 from ..results import contract, geometry
 
 

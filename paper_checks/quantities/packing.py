@@ -6,7 +6,7 @@ import numpy as np
 
 from . import quantity
 from .bands import resolve_range
-from ..model import NotComputable, Scalar
+from ..values import NotComputable, Scalar
 from ..results import profile_arrays
 
 

@@ -5,7 +5,7 @@ import numpy as np
 
 from . import quantity
 from .bands import source_profile
-from ..model import NotComputable, Profile, Series
+from ..values import NotComputable, Profile, Series
 
 
 @quantity("spin_profile")

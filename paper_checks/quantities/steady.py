@@ -20,7 +20,7 @@ import numpy as np
 from shearcell_analysis.revolutions import line
 
 from . import quantity
-from ..model import NotComputable, Scalar
+from ..values import NotComputable, Scalar
 from ..results import geometry, pick
 
 # snapshots are discrete: a block one snapshot short of a revolution still spans it

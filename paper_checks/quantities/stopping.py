@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import quantity
-from ..model import NotComputable, Scalar
+from ..values import NotComputable, Scalar
 
 
 def speed_series(res, rel):

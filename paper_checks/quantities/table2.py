@@ -6,7 +6,7 @@ business, so we look for the entry of the requested pair by its name or species 
 from __future__ import annotations
 
 from . import quantity
-from ..model import NotComputable, Scalar
+from ..values import NotComputable, Scalar
 
 PAIR_NAMES = {
     "small-small": {"small-small", "0-0", "00", "s-s", "0_0", "small_small"},

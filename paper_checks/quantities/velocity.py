@@ -5,7 +5,7 @@ import numpy as np
 
 from . import quantity
 from .bands import band_value, log_linear_fit, ratio, source_profile
-from ..model import NotComputable, ProfilePair, Scalar, Series
+from ..values import NotComputable, ProfilePair, Scalar, Series
 
 
 @quantity("vt_max_near_wall")

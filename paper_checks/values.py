@@ -1,4 +1,5 @@
-"""What a quantity function hands to a relation, and what a check ends with."""
+"""The values a quantity function hands to a relation (Scalar, Profile, ProfilePair, Series) and what
+a check ends with (Judgement, Outcome, the verdicts)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field

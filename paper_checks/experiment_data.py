@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .model import NotComputable
+from .values import NotComputable
 
 DEFAULT_CSV = Path(__file__).parent / "data" / "experiment.csv"
 COLUMNS = ["id", "quantity", "figure", "x_name", "x", "x_unit", "y", "y_unit", "uncertainty",
