@@ -15,4 +15,4 @@ cd "$(dirname "$0")"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 JOBS="$(nproc)" kernel/sanitize.sh build-asan
 JOBS="$(nproc)" kernel/fuzz/run.sh "${SHEARCELL_FUZZ_SECONDS:-20}" build-asan
-/usr/bin/python3 -m pytest -q tests
+/usr/bin/python3 -m pytest -q --durations=25 tests
