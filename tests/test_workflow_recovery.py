@@ -3,7 +3,6 @@ recovery (workflow/lib/recovery.py, docs/workflow.md "Faults"): the kill lands i
 kind (simulate after its first checkpoint, reduce, study, figure, checks), Snakemake alone is
 SIGKILLed (its job runs on without it), and the next run of the same command finishes with the
 bytes of an uninterrupted run. The recovery's parts are tested on their own first."""
-import json
 import os
 import signal
 import subprocess
@@ -104,7 +103,7 @@ def _outputs(work):
 
 
 def _args(kernel, target, *extra):
-    return [target, "--cores", "1", "--configfile", "config/smoke.yaml", "fault.yaml", "--config",
+    return [target, "--cores", "2", "--configfile", "config/smoke.yaml", "fault.yaml", "--config",
             f"kernel_bin={kernel}", *extra]
 
 
@@ -206,3 +205,31 @@ def test_a_kill_after_the_first_checkpoint_resumes_the_kernel(tmp_path):
     assert sorted(got) == sorted(expected)
     for name in expected:
         assert got[name] == expected[name], f"{name} differs from the uninterrupted run's"
+
+
+def test_a_damaged_reduced_run_and_study_are_set_aside_and_remade(tmp_path, finished):
+    """Downstream files are sealed too: a flipped byte in a reduced run and in a study file is
+    found while the DAG is built, each moved to <file>.damaged with a line in <file>.damage.log,
+    and both are made again with the bytes they had; a dry run only says so."""
+    import shutil
+    done, expected = finished
+    work = tmp_path / "w"
+    shutil.copytree(done, work, symlinks=True)
+    study = work / "results/studies/base.nc"
+    (reduced,) = [p for p in sorted(work.glob("results/reduced/*.nc"))
+                  if str(p.relative_to(work)) in expected][:1]
+    for p in (study, reduced):
+        data = bytearray(p.read_bytes())
+        data[len(data) // 2] ^= 0xFF
+        p.write_bytes(bytes(data))
+    args = [str(reduced.relative_to(work)), *_args(FAKE, "results/studies/base.nc")]
+    dry = snakemake([*args, "-n"], work)
+    assert dry.returncode == 0 and not list(work.glob("results/**/*.damaged"))
+    res = snakemake(args, work)
+    assert res.returncode == 0, (res.stdout + res.stderr)[-3000:]
+    for p in (study, reduced):
+        name = str(p.relative_to(work))
+        assert Path(f"{p}.damaged").exists(), name
+        log = Path(f"{p}.damage.log").read_text()
+        assert log.count("\n") == 1 and "moved to" in log, log
+        assert p.read_bytes() == expected[name], f"{name} remade with other bytes"
