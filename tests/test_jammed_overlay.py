@@ -3,6 +3,7 @@ kept in docs/data/jamming.json (the rule of docs/jammed.md), and it plans what t
 the reference cell at the calibrated count, every phi of the paper's study mapped with it
 (N proportional to phi), nothing else changed."""
 import json
+import subprocess
 
 import pytest
 import yaml
@@ -12,6 +13,7 @@ from plan_helpers import merged, plan_of
 from workflow.lib import jammed_overlay
 from workflow.lib.plan import load_yaml
 
+KERNEL = ROOT / "build" / "bin" / "shearcell"
 SUMMARY = ROOT / "docs" / "data" / "jamming.json"
 OVERLAY = ROOT / "config" / "readings" / "jammed.yaml"
 
@@ -64,3 +66,13 @@ def test_reference_and_phi_study_move_together_and_nothing_else():
             ra, rb = dict(jammed.runs[a.run_id]), dict(paper.runs[b.run_id])
             ra.pop("fill"), rb.pop("fill")
             assert ra == rb, f"{name}: the jammed reading changes more than the fill"
+
+
+@pytest.mark.skipif(not KERNEL.exists(), reason="build/bin/shearcell not built (./install.sh)")
+def test_the_kernel_fills_the_jammed_reference_with_the_calibrated_count(tmp_path):
+    summary = json.loads(SUMMARY.read_text())
+    jammed = plan_of(merged(load_yaml(str(OVERLAY))))
+    cfg = tmp_path / "reference.json"
+    cfg.write_text(json.dumps(jammed.runs[jammed.studies["reference"].points[0].run_id]))
+    out = subprocess.run([str(KERNEL), "validate", str(cfg)], capture_output=True, text=True, check=True)
+    assert [json.loads(out.stdout)["derived"]["n_disks"]] == summary["calibrated"]["disks"]
