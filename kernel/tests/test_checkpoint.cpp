@@ -12,6 +12,7 @@
 #include "io/checkpoint.hpp"
 #include "io/os_file.hpp"
 #include "run/simulation.hpp"
+#include "run_options.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;
@@ -42,11 +43,11 @@ struct Fixture {
     out = (dir / "resumed.h5").string();
     {
       Simulation sim(parse_config(small_cell()));
-      EXPECT_EQ(sim.run({straight, false, -1, false}), kOk);
+      EXPECT_EQ(sim.run(straight_run(straight)), kOk);
     }
     Simulation sim(parse_config(small_cell()));
     stop_at = sim.schedule().shear_start + 0.35;  // after two checkpoints and some snapshots
-    EXPECT_EQ(sim.run({out, false, stop_at, false}), kInterrupted);
+    EXPECT_EQ(sim.run(stopped_at(out, stop_at)), kInterrupted);
     state = slurp(out + ".ckpt");
     data = slurp(out + ".ckpt.data");
   }
@@ -58,7 +59,7 @@ struct Fixture {
   // Resumes to the end and checks the file is the uninterrupted run's.
   void resume_is_identical(bool or_start = false) const {
     Simulation sim(parse_config(small_cell()));
-    RunOptions o{out, true, -1, false};
+    RunOptions o = resumed(out);
     o.or_start = or_start;
     ASSERT_EQ(sim.run(o), kOk);
     EXPECT_TRUE(slurp(out) == slurp(straight)) << "resumed file differs from the uninterrupted one";
@@ -69,7 +70,7 @@ struct Fixture {
 // The message of the DamagedFile a resume throws, or "" if it throws nothing of the kind.
 std::string refusal(Simulation& sim, const std::string& out) {
   try {
-    sim.run({out, true, -1, false});
+    sim.run(resumed(out));
   } catch (const DamagedFile& e) {
     return e.what();
   } catch (const ConfigError& e) {

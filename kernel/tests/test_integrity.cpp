@@ -13,6 +13,7 @@
 #include "io/result_file.hpp"
 #include "io/sha256.hpp"
 #include "run/simulation.hpp"
+#include "run_options.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;
@@ -33,7 +34,7 @@ std::string small_result(const fs::path& dir) {
                                   {"observables_interval", 0.001}, {"progress_interval", 1e6}}}};
   const std::string out = (dir / "two.h5").string();
   Simulation sim(parse_config(c));
-  EXPECT_EQ(sim.run({out, false, -1, false}), kOk);
+  EXPECT_EQ(sim.run(straight_run(out)), kOk);
   return out;
 }
 

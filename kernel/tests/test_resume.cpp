@@ -7,6 +7,7 @@
 #include "files.hpp"
 #include "helpers.hpp"
 #include "run/simulation.hpp"
+#include "run_options.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;
@@ -20,19 +21,19 @@ TEST(Resume, InterruptedRunGivesTheSameFileBitForBit) {
   fs::remove(b);
   {
     Simulation sim(parse_config(spring_cell()));
-    ASSERT_EQ(sim.run({a, false, -1, false}), kOk);
+    ASSERT_EQ(sim.run(straight_run(a)), kOk);
   }
   double stop_at = 0;
   {
     Simulation sim(parse_config(spring_cell()));
     stop_at = sim.schedule().shear_start + 0.45;  // after a checkpoint and some snapshots
-    ASSERT_EQ(sim.run({b, false, stop_at, false}), kInterrupted);
+    ASSERT_EQ(sim.run(stopped_at(b, stop_at)), kInterrupted);
   }
   EXPECT_FALSE(fs::exists(b)) << "an interrupted run must not leave a result file";
   EXPECT_TRUE(fs::exists(b + ".ckpt"));
   {
     Simulation sim(parse_config(spring_cell()));
-    ASSERT_EQ(sim.run({b, true, -1, false}), kOk);
+    ASSERT_EQ(sim.run(resumed(b)), kOk);
   }
   const std::string fa = slurp(a), fb = slurp(b);
   ASSERT_GT(fa.size(), 10000u);
@@ -47,11 +48,11 @@ TEST(Resume, RefusesACheckpointOfAnotherConfig) {
   const std::string out = (dir / "x.h5").string();
   {
     Simulation sim(parse_config(spring_cell()));
-    ASSERT_EQ(sim.run({out, false, 0.5, false}), kInterrupted);
+    ASSERT_EQ(sim.run(stopped_at(out, 0.5)), kInterrupted);
   }
   nlohmann::json other = spring_cell();
   other["seed"] = 2;
   Simulation sim(parse_config(other));
-  EXPECT_THROW(sim.run({out, true, -1, false}), ConfigError);
+  EXPECT_THROW(sim.run(resumed(out)), ConfigError);
   fs::remove_all(dir);
 }

@@ -8,8 +8,10 @@
 
 #include "io/lammps_export.hpp"
 #include "run/simulation.hpp"
+#include "run_options.hpp"
 
 using namespace shearcell;
+using namespace shearcell::testing;
 namespace fs = std::filesystem;
 
 namespace {
@@ -27,7 +29,7 @@ std::pair<std::size_t, double> run_and_read(const nlohmann::json& cfg, const std
   const fs::path out = fs::temp_directory_path() / name;
   fs::remove(out);
   Simulation sim(parse_config(cfg));
-  EXPECT_EQ(sim.run({out.string(), false, -1, false}), kOk);
+  EXPECT_EQ(sim.run(straight_run(out.string())), kOk);
   const H5mdFrame f = read_h5md_frame(out.string(), -1);
   fs::remove(out);
   return {f.frames, f.time - f.shear_start};

@@ -15,6 +15,7 @@
 #include "helpers.hpp"
 #include "numerics/flush_subnormals.hpp"
 #include "run/simulation.hpp"
+#include "run_options.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;
@@ -89,15 +90,15 @@ TEST(Subnormal, ResumeAcrossTheFlushIsBitIdentical) {
   j["output"]["checkpoint_interval"] = 7.0;
   {
     Simulation sim(parse_config(j));
-    ASSERT_EQ(sim.run({a, false, -1, false}), kOk);
+    ASSERT_EQ(sim.run(straight_run(a)), kOk);
   }
   {
     Simulation sim(parse_config(j));
-    ASSERT_EQ(sim.run({b, false, 33.0, false}), kInterrupted);  // just before the disks stop
+    ASSERT_EQ(sim.run(stopped_at(b, 33.0)), kInterrupted);  // just before the disks stop
   }
   {
     Simulation sim(parse_config(j));
-    ASSERT_EQ(sim.run({b, true, -1, false}), kOk);
+    ASSERT_EQ(sim.run(resumed(b)), kOk);
   }
   const std::string fa = slurp(a), fb = slurp(b);
   ASSERT_GT(fa.size(), 1000u);

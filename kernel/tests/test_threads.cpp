@@ -11,6 +11,7 @@
 #include "numerics/chunks.hpp"
 #include "run/simulation.hpp"
 #include "run/transplant.hpp"
+#include "run_options.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;
@@ -34,7 +35,7 @@ TEST(Threads, TwoThreadsWriteTheSameFileTwice) {
   const TempDir dir("shearcell_threads_twice");
   for (const char* f : {"a.h5", "b.h5"}) {
     Simulation sim(parse_config(spring_cell(2)));
-    ASSERT_EQ(sim.run({dir / f, false, -1, false}), kOk);
+    ASSERT_EQ(sim.run(straight_run(dir / f)), kOk);
   }
   const std::string a = slurp(dir / "a.h5"), b = slurp(dir / "b.h5");
   ASSERT_GT(a.size(), 10000u);
@@ -45,15 +46,15 @@ TEST(Threads, AnInterruptedTwoThreadRunResumesBitForBit) {
   const TempDir dir("shearcell_threads_resume");
   {
     Simulation sim(parse_config(spring_cell(2)));
-    ASSERT_EQ(sim.run({dir / "straight.h5", false, -1, false}), kOk);
+    ASSERT_EQ(sim.run(straight_run(dir / "straight.h5")), kOk);
   }
   {
     Simulation sim(parse_config(spring_cell(2)));
-    ASSERT_EQ(sim.run({dir / "resumed.h5", false, sim.schedule().shear_start + 0.45, false}), kInterrupted);
+    ASSERT_EQ(sim.run(stopped_at(dir / "resumed.h5", sim.schedule().shear_start + 0.45)), kInterrupted);
   }
   {
     Simulation sim(parse_config(spring_cell(2)));
-    ASSERT_EQ(sim.run({dir / "resumed.h5", true, -1, false}), kOk);
+    ASSERT_EQ(sim.run(resumed(dir / "resumed.h5")), kOk);
   }
   EXPECT_TRUE(slurp(dir / "straight.h5") == slurp(dir / "resumed.h5"));
 }

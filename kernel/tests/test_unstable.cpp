@@ -9,6 +9,7 @@
 
 #include "helpers.hpp"
 #include "run/simulation.hpp"
+#include "run_options.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;
@@ -27,7 +28,7 @@ std::string run_message(const nlohmann::json& c) {
   fs::remove(out);
   Simulation sim(parse_config(c));
   try {
-    const int rc = sim.run({out.string(), false, -1, false});
+    const int rc = sim.run(straight_run(out.string()));
     EXPECT_TRUE(fs::exists(out));
     fs::remove(out);
     return "exit " + std::to_string(rc);
