@@ -115,7 +115,7 @@ def field_values(frame, field, run):
         vt = (x * frame.velocity[:, 1] - y * frame.velocity[:, 0]) / r
         return vt / run.wall_speed
     if field == "spin":
-        return -frame.omega * run.d_small / (2.0 * run.wall_speed)
+        return -frame.omega * run.geometry.d_small / (2.0 * run.wall_speed)
     if field == "stress":
         if frame.contacts is None:
             raise SystemExit("movie: --field stress needs a run with contacts (output.contacts: true)")
@@ -150,14 +150,14 @@ class CellArtist:
         self.fig = plt.figure(figsize=(w / dpi, h / dpi), dpi=dpi)
         self.ax = self.fig.add_axes([0.01, 0.01, 0.98 * h / w, 0.98])
         cax = self.fig.add_axes([0.02 + 0.98 * h / w, 0.15, 0.025, 0.7])
-        R = run.r_out + 2 * run.walls["outer"]["bump_radius"] + 0.02 * run.r_out
+        R = run.geometry.r_out + 2 * run.walls["outer"]["bump_radius"] + 0.02 * run.geometry.r_out
         self.ax.set_xlim(-R, R)
         self.ax.set_ylim(-R, R)
         self.ax.set_aspect("equal")
         self.ax.set_axis_off()
-        self.ax.add_patch(Circle((0, 0), run.r_in, facecolor="0.85", edgecolor="0.3", lw=0.8, zorder=1))
-        self.ax.add_patch(Circle((0, 0), run.r_out, fill=False, edgecolor="0.3", lw=0.8, zorder=1))
-        (self.marker,) = self.ax.plot([0, run.r_in], [0, 0], color="0.3", lw=1.0, zorder=2)
+        self.ax.add_patch(Circle((0, 0), run.geometry.r_in, facecolor="0.85", edgecolor="0.3", lw=0.8, zorder=1))
+        self.ax.add_patch(Circle((0, 0), run.geometry.r_out, fill=False, edgecolor="0.3", lw=0.8, zorder=1))
+        (self.marker,) = self.ax.plot([0, run.geometry.r_in], [0, 0], color="0.3", lw=1.0, zorder=2)
         self.norm = make_norm(spec, vmin, vmax)
         d = 2 * run.radius
         self.disks = EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=np.zeros((d.size, 2)),
@@ -200,7 +200,7 @@ class CellArtist:
             centres[ring] = bump_centres(run.walls[ring], angle)
             self.bumps[ring].set_offsets(centres[ring])
         a = run.ring_angle("inner", frame.time)
-        self.marker.set_data([0, run.r_in * math.cos(a)], [0, run.r_in * math.sin(a)])
+        self.marker.set_data([0, run.geometry.r_in * math.cos(a)], [0, run.geometry.r_in * math.sin(a)])
         if self.chains:
             seg, rel = chain_segments(frame, centres)
             self.lines.set_segments(seg)

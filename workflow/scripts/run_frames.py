@@ -51,18 +51,6 @@ class RunInfo:
             self.walls[ring]["bump_angle0"] = np.asarray(w.get("bump_angle0", np.zeros(0)), float)
 
     @property
-    def r_in(self):
-        return self.geometry.r_in
-
-    @property
-    def r_out(self):
-        return self.geometry.r_out
-
-    @property
-    def d_small(self):
-        return self.geometry.d_small
-
-    @property
     def drive_ring(self):
         return self.geometry.drive[0]
 
@@ -106,8 +94,8 @@ class Frames:
         them (s since the start of the simulation); and the numbers a viewer normalises with."""
         datasets = {key: {"path": p, "shape": shape, "dtype": dtype}
                     for key, (p, shape, dtype) in self._rf.datasets().items() if key != "time"}
-        run = self.run
-        meta = {"shear_start": run.shear_start, "r_in": run.r_in, "r_out": run.r_out, "d_small": run.d_small,
+        run, g = self.run, self.run.geometry
+        meta = {"shear_start": run.shear_start, "r_in": g.r_in, "r_out": g.r_out, "d_small": g.d_small,
                 "omega_in": run.walls["inner"]["omega"], "omega_out": run.walls["outer"]["omega"],
                 "driving_ring": run.drive_ring, "wall_speed": run.wall_speed}
         return {"datasets": datasets, "times": [float(t) for t in self._rf.stored_time],
