@@ -20,8 +20,9 @@ constexpr double kPaperPhi = 0.811;  // the paper's phi for Table II's 2511 + 40
 const double kTableIIPhi = (2511 * M_PI * 7.42e-3 * 7.42e-3 / 4 + 400 * M_PI * 8.99e-3 * 8.99e-3 / 4) /
                            (M_PI * (0.2524 * 0.2524 - 0.1032 * 0.1032));
 
-std::vector<std::pair<double, double>> lattice_in_annulus(double a, double rmin, double rmax) {
-  std::vector<std::pair<double, double>> pts;
+// Every site (x, y) of the triangular lattice of spacing a with rmin <= r <= rmax, row by row.
+template <class Visit>
+void for_each_lattice_site(double a, double rmin, double rmax, Visit&& visit) {
   const double h = a * std::sqrt(3.0) / 2;
   const int rows = static_cast<int>(std::ceil(rmax / h)) + 1;
   for (int row = -rows; row <= rows; ++row) {
@@ -29,9 +30,14 @@ std::vector<std::pair<double, double>> lattice_in_annulus(double a, double rmin,
     const int cols = static_cast<int>(std::ceil(rmax / a)) + 1;
     for (int col = -cols; col <= cols; ++col) {
       const double x = col * a + shift, r = std::hypot(x, y);
-      if (r >= rmin && r <= rmax) pts.emplace_back(x, y);
+      if (r >= rmin && r <= rmax) visit(x, y);
     }
   }
+}
+
+std::vector<std::pair<double, double>> lattice_in_annulus(double a, double rmin, double rmax) {
+  std::vector<std::pair<double, double>> pts;
+  for_each_lattice_site(a, rmin, rmax, [&](double x, double y) { pts.emplace_back(x, y); });
   // Innermost first, so the N disks fill the annulus from the inner ring outward.
   std::stable_sort(pts.begin(), pts.end(), [](const auto& p, const auto& q) {
     return p.first * p.first + p.second * p.second < q.first * q.first + q.second * q.second;
@@ -43,16 +49,7 @@ std::vector<std::pair<double, double>> lattice_in_annulus(double a, double rmin,
 // large cell must not hold its lattice in memory).
 std::size_t lattice_count(double a, double rmin, double rmax) {
   std::size_t n = 0;
-  const double h = a * std::sqrt(3.0) / 2;
-  const int rows = static_cast<int>(std::ceil(rmax / h)) + 1;
-  for (int row = -rows; row <= rows; ++row) {
-    const double y = row * h, shift = (row & 1) ? a / 2 : 0.0;
-    const int cols = static_cast<int>(std::ceil(rmax / a)) + 1;
-    for (int col = -cols; col <= cols; ++col) {
-      const double x = col * a + shift, r = std::hypot(x, y);
-      if (r >= rmin && r <= rmax) ++n;
-    }
-  }
+  for_each_lattice_site(a, rmin, rmax, [&](double, double) { ++n; });
   return n;
 }
 
