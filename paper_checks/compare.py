@@ -14,7 +14,9 @@ when the two files do not hold the same checks. What agreeing means is --agree-o
             status (reproduced, not reproduced, undecided): the results a reader takes away
 
 --computable-in-both compares only the checks that are not NOT COMPUTABLE in either (a second
-run still under way: the checks of the studies it has finished).
+run still under way: the checks of the studies it has finished). --in-both compares the checks
+both files hold, and each claim on those checks alone (two revisions of the project, one of
+which added, renamed or removed a check): the others are listed, and do not decide the exit.
 """
 from __future__ import annotations
 
@@ -45,11 +47,14 @@ def kind_of_difference(va, vb):
     return "computable in one"
 
 
-def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
+def compare(a_path, b_path, names=("A", "B"), computable_in_both=False, in_both=False):
     """(markdown lines, ids whose verdicts differ, ids in only one file, ids PASS in one and FAIL
     in the other, claims whose status differs)"""
     (da, a), (db, b) = load(a_path), load(b_path)
     only = sorted(set(a) ^ set(b))
+    if in_both:  # the claims too are counted on the common checks
+        a = {i: r for i, r in a.items() if i in b}
+        b = {i: r for i, r in b.items() if i in a}
     both = [i for i in a if i in b]
     left_out = []
     if computable_in_both:
@@ -67,7 +72,7 @@ def compare(a_path, b_path, names=("A", "B"), computable_in_both=False):
     lines += ["", f"**{len(both) - len(differ)} of {len(both)} verdicts the same**"
               + (f"; differ: {', '.join(f'{i} ({kinds[i]})' for i in differ)}" if differ else "") + "."
               + f" **{len(contradict)} contradict** (PASS in one, FAIL in the other)."
-              + (f" In one file only: {', '.join(only)}." if only else "")
+              + (f" In one file only{' (left out)' if in_both else ''}: {', '.join(only)}." if only else "")
               + (f" Left out, NOT COMPUTABLE in one or both: {len(left_out)}." if computable_in_both else ""), ""]
     lines += [f"| id | claim | {na}: verdict (seeds) | {na}: ours ± error | {nb}: verdict (seeds) | {nb}: ours ± error | same |",
               "|---|---|---|---|---|---|---|"]
@@ -113,9 +118,13 @@ def main(argv=None) -> int:
                         "every claim's status the same")
     p.add_argument("--computable-in-both", action="store_true",
                    help="compare only the checks computable in both (a run still under way)")
+    p.add_argument("--in-both", action="store_true",
+                   help="compare only the checks both files hold (two revisions of the project); the "
+                        "claims on those checks alone")
     args = p.parse_args(argv)
     names = tuple(args.names.split(",", 1)) if "," in args.names else (args.names, "B")
-    lines, differ, only, contradict, claims_differ = compare(args.a, args.b, names, args.computable_in_both)
+    lines, differ, only, contradict, claims_differ = compare(args.a, args.b, names, args.computable_in_both,
+                                                             args.in_both)
     text = "\n".join(lines) + "\n"
     if args.md:
         with open(args.md, "w", encoding="utf-8") as f:
@@ -125,7 +134,7 @@ def main(argv=None) -> int:
     print(f"paper_checks.compare: {len(differ)} verdicts differ, {len(contradict)} of them PASS against "
           f"FAIL; {len(claims_differ)} claims differ" + (f", {len(only)} checks in one file only" if only else ""),
           file=sys.stderr)
-    if only:
+    if only and not args.in_both:
         return 2
     disagree = differ if args.agree_on == "verdicts" else contradict + claims_differ
     return 1 if disagree else 0

@@ -16,7 +16,7 @@ PAPER_SETTINGS = {
     "forces": {"start": 62.8, "end": 122.8, "spacing": 0.1},
     "steady": {"start": 62.8, "end": None, "spacing": 0.2},
     "far_field": {"start": 62.8, "end": None, "spacing": 0.2},
-    "steady_blocks": 5, "error_blocks": 10,
+    "steady_blocks": 4, "error_blocks": 10,
     "profile_positions": 50, "profile_window": 1.5e-3,
     "pdf_r": [1, 4, 10], "pdf_width": 0.5, "pdf_bins": 60,
     "phi_bin": 0.05, "phi_running": 1.0,

@@ -80,6 +80,25 @@ def test_different_check_sets_exit_2(tmp_path):
         compare.main([str(a)])
 
 
+def test_two_revisions_are_compared_on_the_checks_both_hold(tmp_path, capsys):
+    """A newer revision that added a check and renamed another: --in-both compares the rest, and
+    each claim on its common checks (claim 2 loses its FAIL in the newer file, so counting all
+    of each file's checks would call a difference that is only the renaming)."""
+    a = write(tmp_path / "a.json", RECORDS)
+    b = write(tmp_path / "b.json", [r for r in RECORDS if r["id"] != "b2"] + [dict(RECORDS[3], id="b2_new", verdict="PASS"),
+                                                                              rec("f1", 6, "PASS")])
+    assert compare.main([str(a), str(b)]) == 2
+    capsys.readouterr()
+    assert compare.main([str(a), str(b), "--in-both"]) == 0
+    out = capsys.readouterr().out
+    assert f"**{len(RECORDS) - 1} of {len(RECORDS) - 1} verdicts the same**" in out
+    assert "In one file only (left out): b2, b2_new, f1." in out
+    assert "| 2 | reproduced | reproduced | yes |" in out
+    assert "| 6 |" not in out
+    flipped = write(tmp_path / "c.json", [dict(r, verdict="FAIL") if r["id"] == "a1" else r for r in RECORDS[:-1]])
+    assert compare.main([str(a), str(flipped), "--in-both"]) == 1     # what both hold still decides
+
+
 def test_a_run_under_way_is_compared_on_what_it_computed(tmp_path, capsys):
     a = write(tmp_path / "a.json", RECORDS)
     partial = [dict(r, verdict="NOT COMPUTABLE") if r["claim"] in (2, 3) else r for r in RECORDS]

@@ -33,3 +33,16 @@ def test_every_key_has_description_and_default():
     # and the schemas refuse unknown keys in every object they define
     text = (ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text()
     assert text.count("additionalProperties: false") >= 6
+
+
+def test_reduction_defaults_are_the_schemas():
+    """A reduction called without settings averages as the workflow's defaults do: the
+    analysis keeps its own copy for callers outside the workflow, and the two must not drift
+    (a reduction by hand and one by the workflow would then differ)."""
+    from plan_helpers import SCHEMA
+    from workflow.lib.plan import validated
+
+    from shearcell_analysis.reduce import PAPER_SETTINGS
+
+    cfg, _ = validated({}, SCHEMA)
+    assert PAPER_SETTINGS == cfg["reduce"]
