@@ -77,3 +77,17 @@ def test_the_tail_fit_on_a_curved_tail_depends_on_its_window():
     sel = (x >= 1.0) & (x <= 20.0)
     assert far == pytest.approx(-np.polyfit(x[sel], np.log(p[sel]), 1)[0])
     assert 0.6 < near < 1.05 and far < 0.6
+
+
+# The study each figure of claims.yaml's `figures` table draws (a new entry must be added here).
+DRAWN_FROM = {"5": "mu", "6": "e_n", "7": "alpha", "8": "mu_bottom", "12": "reference", "15": "phi"}
+
+
+@pytest.mark.parametrize("key", sorted(DRAWN_FROM, key=int))
+def test_every_figure_of_the_table_is_drawn_on_the_papers_scale(key, studies, monkeypatch, tmp_path):
+    import yaml
+    table = yaml.safe_load((REPO / "paper_checks" / "claims.yaml").read_text(encoding="utf-8"))["figures"]
+    assert set(DRAWN_FROM) == {k for k in table if k.isdigit()}
+    script = next(FIGURES.glob(f"fig{int(key):02d}_*.py")).name
+    fig = draw(script, studies, [DRAWN_FROM[key]], monkeypatch, tmp_path)
+    assert fig.axes[0].get_yscale() == {"semilog": "log", "linear": "linear"}[table[key]["scale"]]

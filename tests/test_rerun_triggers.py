@@ -58,7 +58,7 @@ def edit(workdir, *names, later=100):
     for name in names:
         p = workdir / name
         assert p.exists(), name
-        mark = {".py": "# edited\n", ".md": "\nedited\n", ".txt": "# edited\n"}.get(p.suffix, "// edited\n")
+        mark = {".py": "# edited\n", ".yaml": "# edited\n", ".md": "\nedited\n", ".txt": "# edited\n"}.get(p.suffix, "// edited\n")
         p.write_text(p.read_text() + mark)
         os.utime(p, (t, t))
 
@@ -74,6 +74,14 @@ def test_only_result_changes_rerun_simulations(workdir):
     edit(workdir, *harmless)
     jobs = job_counts(snakemake(["-n", "--cores", "1", "all", *SMOKE], workdir))
     assert jobs == {"page": 1, "all": 1}, jobs
+
+    # how the paper drew each figure (claims.yaml `figures`, read by figures/_common.py) redraws
+    # every figure and reruns the checks, and reduces nothing
+    edit(workdir, "paper_checks/claims.yaml", later=150)
+    jobs = job_counts(snakemake(["-n", "--cores", "1", "all", *SMOKE], workdir))
+    n_figures = len(list((workdir / "results" / "figures").glob("fig*.pdf")))
+    assert n_figures > 0 and jobs.get("figure") == n_figures and jobs.get("checks") == 1, jobs
+    assert "reduce_run" not in jobs and "simulate" not in jobs, jobs
 
     # the reduction code re-reduces every run, simulates none
     edit(workdir, "shearcell_analysis/reduce.py", later=200)

@@ -120,8 +120,10 @@ def analysis_sources():
 
 
 def figure_helpers():
-    """Modules every figure script imports: editing them redraws the figures."""
-    return sorted(f for f in glob("figures/_*.py"))
+    """What every figure script reads besides its studies: the helper modules, and the table of
+    how the paper drew each figure (paper_checks/claims.yaml `figures`: its scale, its curves).
+    Editing either redraws the figures."""
+    return sorted(f for f in glob("figures/_*.py")) + ["paper_checks/claims.yaml"]
 
 
 def run_config_text(wildcards):
