@@ -31,19 +31,19 @@ add_custom_target(git_revision
   BYPRODUCTS ${VERSION_CPP})
 
 add_library(shearcell_core STATIC
+  # by layer, bottom to top (kernel/src/README.md)
+  kernel/src/base/interrupt.cpp
+  kernel/src/model/derived.cpp
+  kernel/src/model/walls.cpp
+  kernel/src/numerics/neighbor.cpp
+  kernel/src/world/config.cpp
+  kernel/src/world/scene.cpp
+  kernel/src/world/scene_couette.cpp
+  kernel/src/world/scene_particles.cpp
   kernel/src/io/config.cpp
   kernel/src/io/keys.cpp
   kernel/src/io/key_table.cpp
   kernel/src/io/json_reader.cpp
-  kernel/src/model/derived.cpp
-  kernel/src/model/walls.cpp
-  kernel/src/numerics/neighbor.cpp
-  kernel/src/run/scene.cpp
-  kernel/src/run/scene_couette.cpp
-  kernel/src/run/scene_particles.cpp
-  kernel/src/run/stepper.cpp
-  kernel/src/run/simulation.cpp
-  kernel/src/run/interrupt.cpp
   kernel/src/io/h5md_writer.cpp
   kernel/src/io/lammps_export.cpp
   kernel/src/io/checkpoint.cpp
@@ -51,6 +51,8 @@ add_library(shearcell_core STATIC
   kernel/src/io/output_path.cpp
   kernel/src/io/result_file.cpp
   kernel/src/io/sha256.cpp
+  kernel/src/run/stepper.cpp
+  kernel/src/run/simulation.cpp
   kernel/src/run/bench.cpp
   ${VERSION_CPP})
 add_dependencies(shearcell_core git_revision)

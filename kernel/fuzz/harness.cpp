@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "io/checkpoint.hpp"
+#include "io/config.hpp"
 #include "io/json_reader.hpp"
 #include "io/os_file.hpp"
 #include "run/simulation.hpp"

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "helpers.hpp"
+#include "io/config.hpp"
 #include "model/derived.hpp"
 
 namespace shearcell::testing {

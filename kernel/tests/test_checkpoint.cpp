@@ -10,6 +10,7 @@
 
 #include "files.hpp"
 #include "io/checkpoint.hpp"
+#include "io/config.hpp"
 #include "io/os_file.hpp"
 #include "run/simulation.hpp"
 #include "run_options.hpp"

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "io/config.hpp"
 #include "model/derived.hpp"
 #include "helpers.hpp"
 

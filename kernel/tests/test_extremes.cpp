@@ -13,6 +13,7 @@
 
 #include "collision_scan.hpp"
 #include "helpers.hpp"
+#include "io/config.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;

@@ -9,6 +9,7 @@
 
 #include "files.hpp"
 #include "../fuzz/harness.hpp"
+#include "io/config.hpp"
 #include "io/json_reader.hpp"
 #include "run/simulation.hpp"
 

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "helpers.hpp"
+#include "io/config.hpp"
 #include "model/derived.hpp"
 
 using namespace shearcell;

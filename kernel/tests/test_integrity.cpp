@@ -9,6 +9,7 @@
 #include <string>
 
 #include "files.hpp"
+#include "io/config.hpp"
 #include "io/os_file.hpp"
 #include "io/result_file.hpp"
 #include "io/sha256.hpp"

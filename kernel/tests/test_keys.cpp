@@ -12,7 +12,7 @@
 #include "io/keys.hpp"
 #include "numerics/integrators.hpp"
 #include "numerics/presets.hpp"
-#include "run/scenes.hpp"
+#include "world/scenes.hpp"
 
 using namespace shearcell;
 using nlohmann::json;

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "helpers.hpp"
+#include "io/config.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;

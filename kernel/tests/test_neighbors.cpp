@@ -7,6 +7,7 @@
 #include <random>
 
 #include "helpers.hpp"
+#include "io/config.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;

@@ -7,6 +7,7 @@
 #include <new>
 #include <vector>
 
+#include "io/config.hpp"
 #include "run/simulation.hpp"
 
 namespace {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
+#include "io/config.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "helpers.hpp"
+#include "io/config.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;

@@ -6,6 +6,7 @@
 
 #include "files.hpp"
 #include "helpers.hpp"
+#include "io/config.hpp"
 #include "run/simulation.hpp"
 #include "run_options.hpp"
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "io/config.hpp"
 #include "io/lammps_export.hpp"
 #include "run/simulation.hpp"
 #include "run_options.hpp"

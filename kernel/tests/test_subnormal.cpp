@@ -13,7 +13,8 @@
 
 #include "files.hpp"
 #include "helpers.hpp"
-#include "numerics/flush_subnormals.hpp"
+#include "base/flush_subnormals.hpp"
+#include "io/config.hpp"
 #include "run/simulation.hpp"
 #include "run_options.hpp"
 

@@ -8,6 +8,7 @@
 
 #include "files.hpp"
 #include "helpers.hpp"
+#include "io/config.hpp"
 #include "numerics/chunks.hpp"
 #include "run/simulation.hpp"
 #include "run/transplant.hpp"

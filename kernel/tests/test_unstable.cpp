@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "helpers.hpp"
+#include "io/config.hpp"
 #include "run/simulation.hpp"
 #include "run_options.hpp"
 

@@ -16,7 +16,7 @@
 
 #include "io/output.hpp"
 #include "io/sha256.hpp"
-#include "run/world.hpp"
+#include "world/world.hpp"
 
 namespace shearcell {
 

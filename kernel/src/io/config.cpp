@@ -9,8 +9,8 @@
 #include "io/json_reader.hpp"
 #include "io/keys.hpp"
 #include "numerics/integrators.hpp"
-#include "numerics/number_text.hpp"
-#include "run/scene.hpp"
+#include "base/number_text.hpp"
+#include "world/scene.hpp"
 
 namespace shearcell {
 
@@ -52,20 +52,6 @@ void check_run_size(Config& c, const Schedule& s) {
 
 }  // namespace
 
-double small_diameter(const Config& c) { return c.species.front().diameter; }
-
-LawChoice preparation_laws(const Config& c) {
-  LawChoice l = c.laws;
-  if (c.prep_tangential > 0) l.tangential = c.prep_tangential - 1;
-  return l;
-}
-
-bool needs_history(const Config& c) { return has_history(c.laws) || has_history(preparation_laws(c)); }
-
-double mass_of(const Config& c, int species, double radius) {
-  if (c.mass_model == MassModel::Weight) return c.species.at(species).weight / c.gravity;
-  return c.density * c.height * M_PI * radius * radius;
-}
 
 static void derive(Config& c);
 

@@ -9,7 +9,7 @@
 #include "io/config.hpp"
 #include "io/json_reader.hpp"
 #include "io/keys.hpp"
-#include "numerics/number_text.hpp"
+#include "base/number_text.hpp"
 
 namespace shearcell {
 

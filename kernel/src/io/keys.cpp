@@ -8,8 +8,8 @@
 #include "model/laws/laws.hpp"
 #include "numerics/integrators.hpp"
 #include "numerics/presets.hpp"
-#include "run/scene.hpp"
-#include "run/scenes.hpp"
+#include "world/scene.hpp"
+#include "world/scenes.hpp"
 
 namespace shearcell {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "run/world.hpp"
+#include "world/world.hpp"
 
 namespace shearcell {
 

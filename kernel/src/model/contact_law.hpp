@@ -15,7 +15,7 @@
 // that both evaluate the same operations in the same order.
 #pragma once
 #include "model/laws/laws.hpp"
-#include "numerics/simd4.hpp"
+#include "base/simd4.hpp"
 
 namespace shearcell {
 

@@ -12,7 +12,7 @@
 #pragma once
 #include <cstddef>
 
-#include "numerics/flush_subnormals.hpp"
+#include "base/flush_subnormals.hpp"
 
 namespace shearcell {
 

@@ -27,7 +27,7 @@
 #include "numerics/chunks.hpp"
 #include "numerics/neighbor.hpp"
 #include "numerics/pair_pass.hpp"
-#include "numerics/type_list.hpp"
+#include "base/type_list.hpp"
 
 namespace shearcell {
 

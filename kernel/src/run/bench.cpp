@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "io/config.hpp"
 #include "io/lammps_export.hpp"
 #include "run/simulation.hpp"
 #include "run/transplant.hpp"

@@ -11,7 +11,7 @@
 #include "model/contact_law.hpp"
 #include "numerics/chunks.hpp"
 #include "numerics/pair_pass.hpp"
-#include "run/world.hpp"
+#include "world/world.hpp"
 
 namespace shearcell {
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "io/checkpoint.hpp"
+#include "io/config.hpp"
 #include "io/json_reader.hpp"
 #include "io/keys.hpp"
 #include "io/os_file.hpp"
@@ -19,7 +20,7 @@
 #include "io/result_file.hpp"
 #include "io/lammps_export.hpp"
 #include "run/bench.hpp"
-#include "run/interrupt.hpp"
+#include "base/interrupt.hpp"
 #include "run/transplant.hpp"
 #include "run/simulation.hpp"
 

@@ -13,8 +13,8 @@
 
 #include "model/derived.hpp"
 #include "numerics/integrators.hpp"
-#include "run/interrupt.hpp"
-#include "run/scene.hpp"
+#include "base/interrupt.hpp"
+#include "world/scene.hpp"
 
 namespace shearcell {
 

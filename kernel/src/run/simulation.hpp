@@ -6,9 +6,9 @@
 
 #include "io/checkpoint.hpp"
 #include "io/output.hpp"
-#include "run/scene.hpp"
+#include "world/scene.hpp"
 #include "run/stepper.hpp"
-#include "run/world.hpp"
+#include "world/world.hpp"
 
 namespace shearcell {
 

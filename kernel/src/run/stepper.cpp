@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "model/derived.hpp"
-#include "numerics/flush_subnormals.hpp"
+#include "base/flush_subnormals.hpp"
 #include "numerics/integrators.hpp"
 #include "run/forces.hpp"
 
@@ -66,7 +66,7 @@ double max_step_motion(const World& w) { return 0.5 * w.cfg.max_overlap_fraction
 }
 
 // Every entry point that advances the state runs with flush-to-zero and
-// denormals-are-zero (numerics/flush_subnormals.hpp: a packing at rest).
+// denormals-are-zero (base/flush_subnormals.hpp: a packing at rest).
 template <class L>
 class StepperImpl final : public Stepper {
  public:

@@ -5,8 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "run/scene.hpp"
-#include "run/world.hpp"
+#include "world/scene.hpp"
+#include "world/world.hpp"
 
 namespace shearcell {
 

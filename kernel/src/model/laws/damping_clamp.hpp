@@ -2,7 +2,7 @@
 // and the contact is free once the sum turns negative.
 #pragma once
 #include "model/laws/params.hpp"
-#include "numerics/simd4.hpp"
+#include "base/simd4.hpp"
 
 namespace shearcell {
 

@@ -2,7 +2,7 @@
 // would attract: there the dissipative part is dropped (f_n = elastic).
 #pragma once
 #include "model/laws/params.hpp"
-#include "numerics/simd4.hpp"
+#include "base/simd4.hpp"
 
 namespace shearcell {
 

@@ -13,7 +13,7 @@
 
 #include "model/laws/head_on.hpp"
 #include "model/laws/params.hpp"
-#include "numerics/simd4.hpp"
+#include "base/simd4.hpp"
 
 namespace shearcell {
 

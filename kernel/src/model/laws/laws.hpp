@@ -32,7 +32,7 @@
 #include "model/laws/tangential_none.hpp"
 #include "model/laws/tangential_regularized.hpp"
 #include "model/laws/tangential_spring.hpp"
-#include "numerics/type_list.hpp"
+#include "base/type_list.hpp"
 
 namespace shearcell {
 

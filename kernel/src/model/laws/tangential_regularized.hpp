@@ -3,7 +3,7 @@
 #include <string>
 
 #include "model/laws/params.hpp"
-#include "numerics/simd4.hpp"
+#include "base/simd4.hpp"
 
 namespace shearcell {
 

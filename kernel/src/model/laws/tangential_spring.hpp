@@ -6,7 +6,7 @@
 #include <string>
 
 #include "model/laws/params.hpp"
-#include "numerics/simd4.hpp"
+#include "base/simd4.hpp"
 
 namespace shearcell {
 

@@ -1,7 +1,7 @@
-#include "run/scene_couette.hpp"
+#include "world/scene_couette.hpp"
 
-#include "numerics/number_text.hpp"
-#include "run/interrupt.hpp"
+#include "base/number_text.hpp"
+#include "base/interrupt.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "run/scene.hpp"
+#include "world/scene.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "run/scenes.hpp"
+#include "world/scenes.hpp"
 
 namespace shearcell {
 

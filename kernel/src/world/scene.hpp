@@ -1,16 +1,16 @@
 // What is simulated: a scene builds the disks and rings, moves the rings, says how large the
 // region is, and supplies the derived values the config needs (disk counts, the contact
 // pairs it can form, the largest impact speed). One class per scene, each in its own file,
-// listed in run/scenes.hpp; the `scene` key picks one.
+// listed in world/scenes.hpp; the `scene` key picks one.
 //
-// Adding a scene: a class deriving from Scene (its own .hpp/.cpp), an entry in run/scenes.hpp,
+// Adding a scene: a class deriving from Scene (its own .hpp/.cpp), an entry in world/scenes.hpp,
 // a test; keys only it reads go into the key table with .scene("name").
 #pragma once
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "run/world.hpp"
+#include "world/world.hpp"
 
 namespace shearcell {
 

@@ -1,7 +1,7 @@
 // Disks listed explicitly (key particles), for verification cases such as a two-disk
 // collision; the rings only with walls.enabled, rotating from t = 0, without compression.
 #pragma once
-#include "run/scene.hpp"
+#include "world/scene.hpp"
 
 namespace shearcell {
 

@@ -2,7 +2,7 @@
 // enlarged until every disk has a site, random velocities, then the outer ring moves in at
 // protocol.compression_rate, the rings rest for protocol.relax_time, and shear.
 #pragma once
-#include "run/scene.hpp"
+#include "world/scene.hpp"
 
 namespace shearcell {
 

@@ -1,4 +1,4 @@
-#include "run/scene_particles.hpp"
+#include "world/scene_particles.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "io/config.hpp"
+#include "world/config.hpp"
 #include "numerics/neighbor.hpp"
 #include "numerics/pair_pass.hpp"
 #include "model/state.hpp"
@@ -49,7 +49,7 @@ class Scene;
 
 struct World {
   Config cfg;
-  const Scene* scene = nullptr;  // what builds the disks and moves the rings (run/scene.hpp)
+  const Scene* scene = nullptr;  // what builds the disks and moves the rings (world/scene.hpp)
   Disks d;
   Bumps b;
   Ring inner, outer;
