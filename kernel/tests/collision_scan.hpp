@@ -41,7 +41,7 @@ inline std::pair<double, double> collide_at(double phase, const nlohmann::json& 
   World& w = sim.world();
   if (exact) {
     const double m = w.d.mass[0] * w.d.mass[1] / (w.d.mass[0] + w.d.mass[1]);
-    *exact = exact_collision(w.cfg.laws, w.cfg.law, m, 2 * v0);
+    *exact = exact_collision(w.cfg.laws, w.cfg.contact, m, 2 * v0);
   }
   sim.init();
   const ContactInterval c = contact_interval(sim, ai, aj, 200000);

@@ -30,7 +30,7 @@ Measured collide(double e_n, double tc_over_dt, const char* law = "paper", const
   EXPECT_GT(contact_time.t_out, 0) << "the disks never separated";
   const double v_after = w.d.vx[1] - w.d.vx[0];  // no force after separation: half-step = full-step
   const Config& c = w.cfg;
-  return {contact_time.duration(), v_after / (2 * v0), exact_collision(c.laws, c.law, kSmallMass / 2, 2 * v0)};
+  return {contact_time.duration(), v_after / (2 * v0), exact_collision(c.laws, c.contact, kSmallMass / 2, 2 * v0)};
 }
 
 void expect_collision(double e_n, double tc_over_dt, double tol_e, double tol_t, const char* law = "paper") {

@@ -34,8 +34,8 @@ void expect_error(const json& j, const std::string& key, const std::string& reas
 TEST(Config, DefaultsAreTableTwo) {
   const Config c = parse_config(json::object());
   EXPECT_EQ(c.species[0].count + c.species[1].count, 2911);
-  EXPECT_DOUBLE_EQ(c.law.k_n, 352.1);
-  EXPECT_DOUBLE_EQ(c.law.gamma_n, 0.19);
+  EXPECT_DOUBLE_EQ(c.contact.k_n, 352.1);
+  EXPECT_DOUBLE_EQ(c.contact.gamma_n, 0.19);
   EXPECT_NEAR(c.dt, 4.08e-5, 0.01e-5);  // t_c / 60 with t_c = 2.45 ms
   EXPECT_NEAR(c.derived["pairs"]["small-small"]["t_c"].get<double>(), 2.45e-3, 1e-5);
   EXPECT_NEAR(c.derived["phi_geometric"].get<double>(), 0.8038, 1e-4);

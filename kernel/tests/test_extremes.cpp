@@ -441,9 +441,9 @@ TEST(Extremes, DisksStartedOverlappingSeparateAtTheExactSpeed) {
     sim.init();
     sim.advance(static_cast<long>(0.01 / w.dt));
     const double m = kSmallMass / 2, speed = w.d.vx[1] - w.d.vx[0];
-    const double exact = exact_release(w.cfg.law.k_n, w.cfg.law.gamma_n, m, x0);
+    const double exact = exact_release(w.cfg.contact.k_n, w.cfg.contact.gamma_n, m, x0);
     EXPECT_NEAR(speed / exact, 1.0, std::string(integ) == "euler" ? 0.03 : 0.01) << integ;
-    EXPECT_LT(speed, std::sqrt(w.cfg.law.k_n / m) * x0) << integ;
+    EXPECT_LT(speed, std::sqrt(w.cfg.contact.k_n / m) * x0) << integ;
   }
 }
 

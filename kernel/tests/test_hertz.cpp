@@ -81,7 +81,7 @@ TEST(Hertz, UndampedCollisionLastsTheHertzTimeAndIsElastic) {
 TEST(Hertz, DampedCollisionMatchesItsExactSolution) {
   for (const char* rule : {"paper", "clamp"}) {
     const Measured m = collide(0.01, {{"e_n", 0.5}, {"normal_law", rule}}, 100);
-    const Collision ex = exact_collision(m.cfg.laws, m.cfg.law, kSmallMass / 2, 0.02);
+    const Collision ex = exact_collision(m.cfg.laws, m.cfg.contact, kSmallMass / 2, 0.02);
     EXPECT_NEAR(ex.e_n, 0.5, 1e-6) << rule << ": gamma_n from e_n";
     EXPECT_NEAR(m.e_n / ex.e_n, 1.0, 0.01) << rule << ": e_n " << m.e_n << " vs exact " << ex.e_n;
     EXPECT_NEAR(m.t_c / ex.t_c, 1.0, 0.01) << rule << ": t_c " << m.t_c << " vs exact " << ex.t_c;

@@ -191,6 +191,24 @@ TEST(Keys, EveryKeyIsRead) {
   }
 }
 
+// The table is the home of every literal default: a Config's initial values (what a test or
+// the bench that builds one without parsing starts from) are the table's, so the two cannot
+// drift apart.
+TEST(Keys, ADefaultConstructedConfigHoldsTheTablesDefaults) {
+  const Config fresh;
+  int compared = 0;
+  for (const Key& k : config_keys()) {
+    if (k.path.find("[]") != std::string::npos || k.def != Key::Default::Value || !k.get) continue;
+    const json v = k.get(fresh, 0);
+    if (k.value.is_number() && v.is_number())
+      EXPECT_EQ(v.get<double>(), k.value.get<double>()) << k.path;
+    else
+      EXPECT_EQ(v, k.value) << k.path;
+    ++compared;
+  }
+  EXPECT_GT(compared, 40);
+}
+
 TEST(Keys, DerivedDefaultsFollowTheKeysTheyDeriveFrom) {
   const Config c = parse_config({{"species", {{{"diameter", 0.01}}, {{"diameter", 0.012}}}}, {"fill", {{"phi", 0.5}}}});
   EXPECT_DOUBLE_EQ(c.skin, 0.1 * 0.01);

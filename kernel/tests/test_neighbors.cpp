@@ -58,7 +58,7 @@ TEST(NeighborTable, ForcesEqualBruteForceOnADensePacking) {
   World& w = sim.world();
   const std::vector<double> vx0 = w.d.vx, vy0 = w.d.vy, w0 = w.d.w;
   sim.init();  // computes the forces at t = 0 (Verlet then shifts v by -dt/2; we kept v(0))
-  const ContactParams p = w.cfg.law;
+  const ContactParams p = w.cfg.contact;
   long contacts = 0;
   for (std::size_t i = 0; i < w.d.n; ++i) {
     const Body bi{{w.d.x[i], w.d.y[i]}, {vx0[i], vy0[i]}, w0[i], w.d.radius[i]};

@@ -71,9 +71,9 @@ static void check_relations(Config& c) {
   if (c.outer.radius <= c.inner.radius)
     fail("walls.outer.radius", "must exceed inner.radius (" + number_text(c.inner.radius) + ")");
   scene_of(c).check(c);
-  c.law.k_t = c.alpha * c.law.k_n;
-  if (const std::string why = tangential_check(c.laws, c.law); !why.empty()) throw ConfigError(why);
-  if (const std::string why = tangential_check(preparation_laws(c), c.law); c.prep_tangential > 0 && !why.empty())
+  c.contact.k_t = c.alpha * c.contact.k_n;
+  if (const std::string why = tangential_check(c.laws, c.contact); !why.empty()) throw ConfigError(why);
+  if (const std::string why = tangential_check(preparation_laws(c), c.contact); c.prep_tangential > 0 && !why.empty())
     fail("protocol.preparation_tangential_law", why);
   double dmax = 0;
   for (const auto& s : c.species) dmax = std::max(dmax, s.diameter);
@@ -153,20 +153,20 @@ static void derive(Config& c) {
     throw ConfigError("numerics.tc_over_dt: the elastic law's t_c depends on the impact speed, and nothing moves "
                       "at the start: give numerics.dt");
   const std::string damping_key = c.e_n_requested > 0 ? "contact.e_n" : "contact.gamma_n";
-  if (c.e_n_requested > 0) c.law.gamma_n = gamma_for_restitution(c.laws, c.law, c.e_n_requested, m00, v);
+  if (c.e_n_requested > 0) c.contact.gamma_n = gamma_for_restitution(c.laws, c.contact, c.e_n_requested, m00, v);
 
   // Every pair must collide (not be overdamped); the reported ones get t_c and e_n.
   const std::vector<ContactPair> pairs = scene.pairs(c);
   nlohmann::json reported = nlohmann::json::object();
   for (const ContactPair& p : pairs) {
     const std::string key = p.report ? damping_key : p.key;
-    if (const std::string why = collision_check(c.laws, c.law, p.m_eff); !why.empty())
+    if (const std::string why = collision_check(c.laws, c.contact, p.m_eff); !why.empty())
       throw ConfigError(key + ": " + why + " for " + p.name + " (m_eff = " + number_text(p.m_eff) + " kg)");
     if (!p.report) continue;
-    const Collision f = formula_collision(c.laws, c.law, p.m_eff, v);
-    const Collision ex = exact_collision(c.laws, c.law, p.m_eff, v);
+    const Collision f = formula_collision(c.laws, c.contact, p.m_eff, v);
+    const Collision ex = exact_collision(c.laws, c.contact, p.m_eff, v);
     if (!std::isfinite(ex.t_c))
-      throw ConfigError(key + ": gamma_n = " + number_text(c.law.gamma_n) + " kg/s: a head-on collision of " + p.name +
+      throw ConfigError(key + ": gamma_n = " + number_text(c.contact.gamma_n) + " kg/s: a head-on collision of " + p.name +
                         " never separates");
     reported[p.name] = {{"m_eff", p.m_eff}, {"t_c", f.t_c}, {"e_n", f.e_n}, {"t_c_exact", ex.t_c}, {"e_n_exact", ex.e_n}};
   }
@@ -179,12 +179,12 @@ static void derive(Config& c) {
   double tc = INFINITY;
   for (const ContactPair& p : pairs) {
     if (!p.sets_dt) continue;
-    const double tp = formula_collision(c.laws, c.law, p.m_eff, v).t_c;
+    const double tp = formula_collision(c.laws, c.contact, p.m_eff, v).t_c;
     if (tp < tc) tc = tp, shortest = &p;
   }
   std::string tc_pair = shortest ? shortest->name : "";
   if (!shortest) {  // a lone particle without walls: no contact, species 0's pair
-    tc = formula_collision(c.laws, c.law, m00, v).t_c;
+    tc = formula_collision(c.laws, c.contact, m00, v).t_c;
     tc_pair = c.species[0].name + "-" + c.species[0].name + " (no contact possible)";
   }
   const double floor = integrator_floor(c.integrator);
@@ -213,10 +213,10 @@ static void derive(Config& c) {
     throw ConfigError("output.observables_interval: shorter than dt = " + number_text(c.dt) + " s");
 
   c.derived["pairs"] = reported;
-  c.derived["gamma_n"] = c.law.gamma_n;
+  c.derived["gamma_n"] = c.contact.gamma_n;
   if (c.e_n_requested > 0) c.derived["gamma_n_from_e_n"] = c.e_n_requested;
   // k_t is the spring's, the one tangential law with history (its elongation).
-  c.derived["k_t"] = needs_history(c) ? c.law.k_t : 0.0;
+  c.derived["k_t"] = needs_history(c) ? c.contact.k_t : 0.0;
   check_run_size(c, scene.plan(c));
   c.derived["dt"] = c.dt;
   c.derived["tc_over_dt"] = c.tc_over_dt;

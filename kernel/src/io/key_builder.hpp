@@ -1,4 +1,4 @@
-// Builders for the entries of the key table (keys.cpp): number("contact.k_n", FIELD(c.law.k_n))
+// Builders for the entries of the key table (keys.cpp): number("contact.k_n", FIELD(c.contact.k_n))
 // .unit("N m-1").def(352.1).gt(0).doc("..."). FIELD(expr) names the Config field a key fills;
 // in element keys `i` is the element's index (FIELD(c.species[i].diameter)).
 #pragma once

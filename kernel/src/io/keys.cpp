@@ -6,6 +6,7 @@
 #include "io/config.hpp"
 #include "io/key_builder.hpp"
 #include "model/laws/laws.hpp"
+#include "model/table_ii.hpp"
 #include "numerics/integrators.hpp"
 #include "numerics/presets.hpp"
 #include "world/scene.hpp"
@@ -54,7 +55,10 @@ std::string stiffness_unit() {
 }
 
 // Table II's two species, the defaults of species[0] and species[1].
-const Species kTableII[2] = {{"small", 7.42e-3, 0.0036, 2511}, {"large", 8.99e-3, 0.005, 400}};
+const Species kTableII[2] = {{table_ii::kSpecies[0].name, table_ii::kSpecies[0].diameter, table_ii::kSpecies[0].weight,
+                              table_ii::kSpecies[0].count},
+                             {table_ii::kSpecies[1].name, table_ii::kSpecies[1].diameter, table_ii::kSpecies[1].weight,
+                              table_ii::kSpecies[1].count}};
 
 // Per-index default of a species field: Table II for the first two, `beyond` after them
 // (null: required).
@@ -154,9 +158,9 @@ std::vector<Key> make_table() {
           .def("linear").doc("the elastic normal force"),
       choice("contact.normal_law", choices_of(DampingLaws{}), FIELD(c.laws.damping))
           .def("paper").doc("the normal dashpot, and its rule where the normal force would attract"),
-      number("contact.k_n", FIELD(c.law.k_n)).unit(stiffness_unit()).def(352.1).gt(0)
+      number("contact.k_n", FIELD(c.contact.k_n)).unit(stiffness_unit()).def(table_ii::kStiffness).gt(0)
           .doc("normal stiffness, Eq. 1"),
-      number("contact.gamma_n", FIELD(c.law.gamma_n)).unit("kg s-1").def(0.19).ge(0)
+      number("contact.gamma_n", FIELD(c.contact.gamma_n)).unit("kg s-1").def(table_ii::kNormalDamping).ge(0)
           .doc("normal damping, Eq. 2"),
       number("contact.e_n", FIELD(c.e_n_requested)).gt(0).le(1)
           .absent("contact.gamma_n applies").exclusive("contact.gamma_n").omit()
@@ -164,13 +168,13 @@ std::vector<Key> make_table() {
                "a law whose t_c depends on the speed: its exact collision at the scene's impact speed)"),
       choice("contact.tangential_law", choices_of(TangentialLaws{}), FIELD(c.laws.tangential))
           .def("regularized").doc("the tangential force"),
-      number("contact.gamma_t", FIELD(c.law.gamma_t)).unit("kg s-1").def(0.15).ge(0)
+      number("contact.gamma_t", FIELD(c.contact.gamma_t)).unit("kg s-1").def(table_ii::kTangentialDamping).ge(0)
           .doc("tangential damping of the regularized law, Eq. 4"),
       number("contact.alpha", FIELD(c.alpha)).def(0.5).ge(0)
           .doc("k_t = alpha k_n, Eq. 5 (spring law only, which needs alpha > 0)"),
-      number("contact.mu_disk", FIELD(c.mu_disk)).def(0.44).ge(0).doc("Coulomb coefficient disk-disk"),
-      number("contact.mu_wall", FIELD(c.mu_wall)).def(0.44).ge(0).doc("Coulomb coefficient disk-smooth ring"),
-      number("contact.mu_bump", FIELD(c.mu_bump)).def(0.44).ge(0).doc("Coulomb coefficient disk-bump"),
+      number("contact.mu_disk", FIELD(c.mu_disk)).def(table_ii::kFriction).ge(0).doc("Coulomb coefficient disk-disk"),
+      number("contact.mu_wall", FIELD(c.mu_wall)).def(table_ii::kFriction).ge(0).doc("Coulomb coefficient disk-smooth ring"),
+      number("contact.mu_bump", FIELD(c.mu_bump)).def(table_ii::kFriction).ge(0).doc("Coulomb coefficient disk-bump"),
 
       object("bottom_friction", "friction with the bottom plate, Eq. 7"),
       number("bottom_friction.mu", FIELD(c.mu_bottom)).def(0.0).ge(0).doc("mu_bottom; 0 switches the pass off"),
@@ -183,8 +187,8 @@ std::vector<Key> make_table() {
                    [](const Config& c, std::size_t) -> json { return scene_of(c).walls_by_default(); })
           .doc("both rings present"),
   };
-  for (auto& k : ring_keys("inner", 0.1032, 0.1, "the inner ring (rotating in the paper)")) t.push_back(k);
-  for (auto& k : ring_keys("outer", 0.2524, 0.0, "the outer ring (at rest in the paper)")) t.push_back(k);
+  for (auto& k : ring_keys("inner", table_ii::kInnerRadius, table_ii::kInnerOmega, "the inner ring (rotating in the paper)")) t.push_back(k);
+  for (auto& k : ring_keys("outer", table_ii::kOuterRadius, 0.0, "the outer ring (at rest in the paper)")) t.push_back(k);
   const std::vector<Key> rest = {
       object("fill", "the couette fill: a triangular lattice in an enlarged annulus, compressed to the rings"),
       number("fill.lattice_spacing", FIELD(c.lattice_spacing)).unit("m").gt(0)

@@ -40,7 +40,7 @@ inline void wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& r
                           const std::vector<std::int32_t>& list, std::vector<double>& hist, PartnerKind kind) {
   constexpr bool kHist = L::has_history;
   Disks& d = w.d;
-  const ContactParams& p = w.cfg.law;
+  const ContactParams& p = w.cfg.contact;
   const double mu = w.cfg.mu_wall, dt = w.dt, R = ring.radius, om = ring.omega, vr = ring.radial_speed;
   const double side = ring.inner ? -1.0 : 1.0;  // normal from the disk to the wall = side * r_hat
   double maxd = w.max_delta;
@@ -192,7 +192,7 @@ void compute_forces(World& w, Recorder* rec) {
   Disks& d = w.d;
   const Bumps& b = w.b;
   NeighborTable& t = w.table;
-  const ContactParams p = w.cfg.law;  // by value: the force stores cannot alias it
+  const ContactParams p = w.cfg.contact;  // by value: the force stores cannot alias it
   const double mu = w.cfg.mu_disk, mub = w.cfg.mu_bump, dt = w.dt;
   const double* __restrict x = d.x.data();
   const double* __restrict y = d.y.data();

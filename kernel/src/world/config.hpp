@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/laws/laws.hpp"
+#include "model/table_ii.hpp"
 #include "model/walls.hpp"
 
 namespace shearcell {
@@ -41,15 +42,15 @@ struct Config {
   double density = 1060, height = 0.006, gravity = 9.81;
 
   LawChoice laws;             // indices into the law lists of model/laws/laws.hpp
-  ContactParams law;          // k_t filled from alpha
+  ContactParams contact;      // the keys contact.*; k_t filled from alpha
   double alpha = 0.5;
   double e_n_requested = -1;  // < 0: gamma_n given
-  double mu_disk = 0.44, mu_wall = 0.44, mu_bump = 0.44;
+  double mu_disk = table_ii::kFriction, mu_wall = table_ii::kFriction, mu_bump = table_ii::kFriction;
 
   double mu_bottom = 0.0, v_reg = 1e-5;
 
   bool walls_enabled = true;
-  RingConfig inner{0.1032, 0.1}, outer{0.2524, 0.0};
+  RingConfig inner{table_ii::kInnerRadius, table_ii::kInnerOmega}, outer{table_ii::kOuterRadius, 0.0};
 
   double lattice_spacing = 0;  // resolved: largest diameter by default
   double initial_speed = 0.01;

@@ -2,6 +2,7 @@
 
 #include "base/number_text.hpp"
 #include "base/interrupt.hpp"
+#include "model/table_ii.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,10 +16,15 @@ namespace {
 
 using namespace scene_detail;
 
-constexpr double kPaperPhi = 0.811;  // the paper's phi for Table II's 2511 + 400 disks
-// Table II's disk area over its annulus: the geometric phi the paper calls 0.811.
-const double kTableIIPhi = (2511 * M_PI * 7.42e-3 * 7.42e-3 / 4 + 400 * M_PI * 8.99e-3 * 8.99e-3 / 4) /
-                           (M_PI * (0.2524 * 0.2524 - 0.1032 * 0.1032));
+constexpr double kPaperPhi = table_ii::kPaperPhi;
+// Table II's disk area over its annulus: the geometric phi the paper calls kPaperPhi.
+double table_ii_phi() {
+  using namespace table_ii;
+  double area = 0;
+  for (const SpeciesRow& s : kSpecies) area += s.count * M_PI * s.diameter * s.diameter / 4;
+  return area / (M_PI * (kOuterRadius * kOuterRadius - kInnerRadius * kInnerRadius));
+}
+const double kTableIIPhi = table_ii_phi();
 
 // Every site (x, y) of the triangular lattice of spacing a with rmin <= r <= rmax, row by row.
 template <class Visit>

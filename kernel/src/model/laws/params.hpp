@@ -4,14 +4,15 @@
 #include <string>
 
 #include "base/number_text.hpp"
+#include "model/table_ii.hpp"
 
 namespace shearcell {
 
 // The parameters of the contact laws (keys contact.*); each law reads the ones it needs.
 struct ContactParams {
-  double k_n = 352.1;     // elastic stiffness (unit set by the elastic law)
-  double gamma_n = 0.19;  // normal dashpot, kg s-1
-  double gamma_t = 0.15;  // regularized tangential damping, kg s-1
+  double k_n = table_ii::kStiffness;           // elastic stiffness (unit set by the elastic law)
+  double gamma_n = table_ii::kNormalDamping;    // normal dashpot, kg s-1
+  double gamma_t = table_ii::kTangentialDamping;  // regularized tangential damping, kg s-1
   double k_t = 0.0;       // tangential spring, N m-1
 };
 
