@@ -1,11 +1,11 @@
-"""Pooling the seed sets of two full runs (shearcell_analysis/pool.py) into one ensemble."""
+"""Pooling the seed sets of two full runs (paper_checks/pool.py) into one ensemble."""
 import json
 
 import numpy as np
 import pytest
 import xarray as xr
 
-from shearcell_analysis import pool
+from paper_checks import pool
 from shearcell_analysis.contract import open_dataset
 from shearcell_analysis.contract import write_dataset
 from shearcell_analysis.studies import make_study

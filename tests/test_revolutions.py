@@ -1,10 +1,10 @@
-"""shearcell_analysis.revolutions: the drift of a band's v_t over the first and second half of
+"""paper_checks.revolutions: the drift of a band's v_t over the first and second half of
 a long run's blocks, on a relaxation with a known end."""
 import numpy as np
 import pytest
 import xarray as xr
 
-from shearcell_analysis import revolutions
+from paper_checks import revolutions
 
 
 def study(values_by_seed):

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from shearcell_analysis.revolutions import line
+from paper_checks.revolutions import line
 
 from . import quantity
 from ..values import NotComputable, Scalar

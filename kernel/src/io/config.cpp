@@ -217,7 +217,7 @@ static void derive(Config& c) {
   if (c.e_n_requested > 0) c.derived["gamma_n_from_e_n"] = c.e_n_requested;
   // k_t is the spring's, the one tangential law with history (its elongation).
   c.derived["k_t"] = needs_history(c) ? c.contact.k_t : 0.0;
-  check_run_size(c, scene.plan(c));
+  check_run_size(c, scene.schedule(c));
   c.derived["dt"] = c.dt;
   c.derived["tc_over_dt"] = c.tc_over_dt;
   c.derived["tc_over_dt_pair"] = tc_pair;

@@ -49,9 +49,9 @@ class Scene {
   virtual double impact_speed(const Config& c) const = 0;
   // The phase schedule and the region of a run, from the config alone and with bounded work
   // (validate range-checks the step count and the neighbour grid from it; build uses it).
-  virtual Schedule plan(const Config& c) const = 0;
+  virtual Schedule schedule(const Config& c) const = 0;
   // Run-level:
-  // Fills w.d, w.inner, w.outer, w.b from w.cfg and returns plan(w.cfg).
+  // Fills w.d, w.inner, w.outer, w.b from w.cfg and returns schedule(w.cfg).
   virtual Schedule build(World& w) const = 0;
   // The rings' motion at time t of the schedule.
   virtual void set_boundaries(World& w, const Schedule& s, double t) const = 0;

@@ -51,7 +51,7 @@ std::vector<std::pair<double, double>> lattice_in_annulus(double a, double rmin,
   return pts;
 }
 
-// The number of sites lattice_in_annulus lists, without listing them (validate's plan of a
+// The number of sites lattice_in_annulus lists, without listing them (validate's schedule of a
 // large cell must not hold its lattice in memory).
 std::size_t lattice_count(double a, double rmin, double rmax) {
   std::size_t n = 0;
@@ -76,7 +76,7 @@ struct Fill {
   std::vector<std::pair<double, double>> sites;  // innermost first
 };
 
-Fill plan_fill(const Config& c, std::size_t n, bool keep_sites) {
+Fill fill_of(const Config& c, std::size_t n, bool keep_sites) {
   const double a = c.lattice_spacing;
   const double rmin = c.inner.radius + c.inner.bump_offset + c.inner.bump_radius + a / 2;
   const double outer_margin = -c.outer.bump_offset + c.outer.bump_radius + a / 2;
@@ -205,7 +205,7 @@ Schedule CouetteScene::build(World& w) const {
     std::swap(labels[i - 1], labels[std::min(j, i - 1)]);
   }
   const double a = c.lattice_spacing;
-  Fill fill = plan_fill(c, labels.size(), true);
+  Fill fill = fill_of(c, labels.size(), true);
   const double rfill = fill.radius;
   std::vector<std::pair<double, double>>& pts = fill.sites;
   // Number the disks along a Morton curve: neighbours in space get nearby indices, so the
@@ -234,7 +234,7 @@ Schedule CouetteScene::build(World& w) const {
   return s;
 }
 
-Schedule CouetteScene::plan(const Config& c) const { return schedule_of(c, plan_fill(c, disk_count(c), false).radius); }
+Schedule CouetteScene::schedule(const Config& c) const { return schedule_of(c, fill_of(c, disk_count(c), false).radius); }
 
 void CouetteScene::set_boundaries(World& w, const Schedule& s, double t) const { move_rings(w, s, t); }
 

@@ -16,7 +16,7 @@ class CouetteScene final : public Scene {
   void derive(Config& c) const override;
   std::vector<ContactPair> pairs(const Config& c) const override;
   double impact_speed(const Config& c) const override;
-  Schedule plan(const Config& c) const override;
+  Schedule schedule(const Config& c) const override;
   Schedule build(World& w) const override;
   void set_boundaries(World& w, const Schedule& s, double t) const override;
 };

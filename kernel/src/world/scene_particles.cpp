@@ -84,7 +84,7 @@ Schedule ParticlesScene::build(World& w) const {
     w.d.species[i] = p.species;
     set_mass(w, i, p.mass);
   }
-  const Schedule s = plan(c);
+  const Schedule s = schedule(c);
   finish_world(w, s);
   return s;
 }
@@ -92,7 +92,7 @@ Schedule ParticlesScene::build(World& w) const {
 // No preparation: the run is its shear phase. With rings, the region inside the outer one;
 // without, the disks' start with a metre to spare (a disk that leaves it still has a cell,
 // clamped at the edge).
-Schedule ParticlesScene::plan(const Config& c) const {
+Schedule ParticlesScene::schedule(const Config& c) const {
   Schedule s;
   s.fill_radius = c.outer.radius;
   s.compression_end = s.shear_start = 0;

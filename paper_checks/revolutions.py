@@ -1,7 +1,7 @@
 """v_t of a band, block by block (one block per revolution in a long run), seed by seed: does a
 slowing end? For config/readings/steady_long.yaml (claim 15, docs/fails.md):
 
-  python3 -m shearcell_analysis.revolutions results/studies/steady_long.nc [--band 0 4] [--band 8 18]
+  python3 -m paper_checks.revolutions results/studies/steady_long.nc [--band 0 4] [--band 8 18]
 
 Prints, for each band, the band mean of v_t per block for every seed and their mean, and the
 relative change along a straight line (the quantity of the steady_* checks, paper_checks
@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .contract import open_dataset
+from shearcell_analysis.contract import open_dataset
 
 
 def band_blocks(ds, lo, hi):
@@ -109,7 +109,7 @@ def observables_report(study_path, ds):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python3 -m shearcell_analysis.revolutions", description=__doc__,
+    ap = argparse.ArgumentParser(prog="python3 -m paper_checks.revolutions", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("study", help="a single-run study file (results/studies/<name>.nc)")
     ap.add_argument("--band", nargs=2, type=float, action="append", metavar=("LO", "HI"),

@@ -5,7 +5,7 @@ disjoint runs (seeds 1–4 and 101–104, say). Their union is the larger ensemb
 from more seeds per point, without simulating again: each study is rebuilt by make_study from
 the reduced runs of both, seed by seed, and paper_checks reads the result as it reads one run's:
 
-  python3 -m shearcell_analysis.pool A/results B/results --out P
+  python3 -m paper_checks.pool A/results B/results --out P
   python3 -m paper_checks --results P --out P/checks.json --md P/checks.md
 
 P gets studies/*.nc (written), reduced/ and checks/ (links into the first folder that has each
@@ -22,9 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .contract import PARAMETER_DIM_ATTR, open_dataset
-from .reduce import write_netcdf
-from .studies import make_study
+from shearcell_analysis.contract import PARAMETER_DIM_ATTR, open_dataset
+from shearcell_analysis.reduce import write_netcdf
+from shearcell_analysis.studies import make_study
 
 
 class PoolError(ValueError):
@@ -104,7 +104,7 @@ def pool(roots, out):
         ds = make_study(paths, desc)
         target = out / "studies" / f"{name}.nc"
         target.parent.mkdir(parents=True, exist_ok=True)
-        write_netcdf(ds, str(target), f"shearcell_analysis.pool: study {name} pooled from "
+        write_netcdf(ds, str(target), f"paper_checks.pool: study {name} pooled from "
                      + " ".join(str(f) for f in files))
         written.append((name, [len(i) for i in desc["run_ids"]]))
     for root in roots:   # the checks' own runs (the bottom-friction stop), from the first that has them
@@ -116,7 +116,7 @@ def pool(roots, out):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python3 -m shearcell_analysis.pool", description=__doc__,
+    ap = argparse.ArgumentParser(prog="python3 -m paper_checks.pool", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("roots", nargs="+", help="results/ folders of full runs with different seed_offset")
     ap.add_argument("--out", required=True, help="the pooled results folder")
