@@ -54,17 +54,11 @@ std::string stiffness_unit() {
   return u;
 }
 
-// Table II's two species, the defaults of species[0] and species[1].
-const Species kTableII[2] = {{table_ii::kSpecies[0].name, table_ii::kSpecies[0].diameter, table_ii::kSpecies[0].weight,
-                              table_ii::kSpecies[0].count},
-                             {table_ii::kSpecies[1].name, table_ii::kSpecies[1].diameter, table_ii::kSpecies[1].weight,
-                              table_ii::kSpecies[1].count}};
-
 // Per-index default of a species field: Table II for the first two, `beyond` after them
 // (null: required).
 template <class F>
 auto species_default(F field, json beyond) {
-  return [field, beyond](const Config&, std::size_t i) -> json { return i < 2 ? json(field(kTableII[i])) : beyond; };
+  return [field, beyond](const Config&, std::size_t i) -> json { return i < 2 ? json(field(table_ii::kSpecies[i])) : beyond; };
 }
 
 std::vector<Key> ring_keys(const std::string& ring, double radius, double omega, const std::string& what) {
@@ -126,22 +120,22 @@ std::vector<Key> make_table() {
       string("species[].name", FIELD(c.species[i].name))
           .derived("small, large (Table II), species<i> after",
                    [](const Config&, std::size_t i) -> json {
-                     return i < 2 ? json(kTableII[i].name) : json("species" + std::to_string(i));
+                     return i < 2 ? json(table_ii::kSpecies[i].name) : json("species" + std::to_string(i));
                    })
           .doc("label"),
       number("species[].diameter", FIELD(c.species[i].diameter))
           .unit("m").gt(0)
           .derived("7.42e-3, 8.99e-3 (Table II); required after",
-                   species_default([](const Species& s) { return s.diameter; }, nullptr))
+                   species_default([](const table_ii::SpeciesRow& s) { return s.diameter; }, nullptr))
           .doc("disk diameter"),
       number("species[].weight", FIELD(c.species[i].weight))
           .unit("N").gt(0)
           .derived("0.0036, 0.005 (Table II); required after",
-                   species_default([](const Species& s) { return s.weight; }, nullptr))
+                   species_default([](const table_ii::SpeciesRow& s) { return s.weight; }, nullptr))
           .doc("weight G of one disk: the bottom friction, and m = G/g"),
       integer("species[].count", FIELD(c.species[i].count))
           .ge(0).le(2147483647.0)
-          .derived("2511, 400 (Table II); 0 after", species_default([](const Species& s) { return s.count; }, 0))
+          .derived("2511, 400 (Table II); 0 after", species_default([](const table_ii::SpeciesRow& s) { return s.count; }, 0))
           .doc("number of disks (couette); with fill.phi the counts are scaled, keeping their ratio"),
 
       choice("mass_model", {{"weight", "m = G/g, the only reading that gives Table II's t_c and e_n"},
