@@ -28,7 +28,7 @@ TEST(NormalLaw, PaperDropsDissipationWhenTheSumWouldAttract) {
 TEST(TangentialLaw, RegularizedIsViscousBelowTheCoulombLimit) {
   ContactParams p;
   double xi = 0;
-  EXPECT_DOUBLE_EQ(RegularizedFriction::force(p, 0.44, 1.0, 0.1, xi, 1e-5), -p.gamma_t * 0.1);
+  EXPECT_DOUBLE_EQ(RegularizedFriction::force(p, 0.44, 1.0, 0.1, xi, 1e-5), -p.of<RegularizedFriction>().gamma_t * 0.1);
   EXPECT_DOUBLE_EQ(RegularizedFriction::force(p, 0.44, 0.01, 0.1, xi, 1e-5), -0.44 * 0.01);
   EXPECT_DOUBLE_EQ(RegularizedFriction::force(p, 0.44, 0.01, -0.1, xi, 1e-5), 0.44 * 0.01);
 }
@@ -43,7 +43,7 @@ TEST(TangentialLaw, CoulombOpposesSlidingWithFullStrength) {
 
 TEST(TangentialLaw, SpringIntegratesTheSlipAndIsDraggedAtTheLimit) {
   ContactParams p;
-  p.k_t = 100;
+  p.of<TangentialSpring>().k_t = 100;
   double xi = 0;
   const double f1 = TangentialSpring::force(p, 0.5, 1.0, 0.1, xi, 1e-3);
   EXPECT_DOUBLE_EQ(xi, 1e-4);
@@ -76,5 +76,5 @@ TEST(ContactForce, DecomposesTheRelativeVelocity) {
   const ContactForce f = contact_force<Law<LinearSpring, PaperDashpot, RegularizedFriction>>(
       p, 10.0, 1, 0, 1e-4, 0.2, 0.05, 0.01, xi, 1e-5);
   EXPECT_DOUBLE_EQ(f.fn, p.k_n * 1e-4 + p.gamma_n * 0.2);
-  EXPECT_DOUBLE_EQ(f.ft, -p.gamma_t * (0.05 + 0.01));
+  EXPECT_DOUBLE_EQ(f.ft, -p.of<RegularizedFriction>().gamma_t * (0.05 + 0.01));
 }

@@ -30,7 +30,7 @@ void contact(const ContactParams& p, double mu, const Body& i, const Body& j, Ve
   const double vn = vrel.dot(n), vt = vrel.dot(t) + i.w * i.a + j.w * j.a;
   double fn = p.k_n * delta + p.gamma_n * vn;
   if (fn < 0) fn = p.k_n * delta;
-  const double ft = -std::copysign(std::min(p.gamma_t * std::abs(vt), mu * fn), vt);
+  const double ft = -std::copysign(std::min(p.of<RegularizedFriction>().gamma_t * std::abs(vt), mu * fn), vt);
   f += -fn * n + ft * t;
   tq += i.a * ft;
 }

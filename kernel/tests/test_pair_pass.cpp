@@ -59,7 +59,7 @@ void expect_same_bits() {
   using L = Law<E, D, T>;
   Case c = make_case();
   ContactParams p;
-  p.k_t = 0.5 * p.k_n;
+  p.of<TangentialSpring>().k_t = 0.5 * p.k_n;
   const double mu = 0.44, dt = 1e-4;
   std::vector<PackedForce> fa(c.disk.size(), PackedForce{}), fb = fa;
   std::vector<double> ha = c.hist, hb = c.hist;

@@ -71,7 +71,7 @@ static void check_relations(Config& c) {
   if (c.outer.radius <= c.inner.radius)
     fail("walls.outer.radius", "must exceed inner.radius (" + number_text(c.inner.radius) + ")");
   scene_of(c).check(c);
-  c.contact.k_t = c.alpha * c.contact.k_n;
+  resolve_law_params(c.contact);
   if (const std::string why = tangential_check(c.laws, c.contact); !why.empty()) throw ConfigError(why);
   if (const std::string why = tangential_check(preparation_laws(c), c.contact); c.prep_tangential > 0 && !why.empty())
     fail("protocol.preparation_tangential_law", why);
@@ -216,7 +216,7 @@ static void derive(Config& c) {
   c.derived["gamma_n"] = c.contact.gamma_n;
   if (c.e_n_requested > 0) c.derived["gamma_n_from_e_n"] = c.e_n_requested;
   // k_t is the spring's, the one tangential law with history (its elongation).
-  c.derived["k_t"] = needs_history(c) ? c.contact.k_t : 0.0;
+  c.derived["k_t"] = needs_history(c) ? c.contact.of<TangentialSpring>().k_t : 0.0;
   check_run_size(c, scene.schedule(c));
   c.derived["dt"] = c.dt;
   c.derived["tc_over_dt"] = c.tc_over_dt;

@@ -1,6 +1,8 @@
 // THE table of kernel config keys (see keys.hpp): one entry per key, in parse order.
 // Defaults are the paper's Table II. Units are SI, written ASCII ("N m-1").
+#include <algorithm>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 #include "io/config.hpp"
@@ -59,6 +61,33 @@ std::string stiffness_unit() {
 template <class F>
 auto species_default(F field, json beyond) {
   return [field, beyond](const Config&, std::size_t i) -> json { return i < 2 ? json(field(table_ii::kSpecies[i])) : beyond; };
+}
+
+// The keys the laws of a list own (model/laws/params.hpp), in list order; each key's default
+// is its law's Params initialiser.
+template <class List>
+std::vector<Key> law_keys(List list) {
+  std::vector<Key> out;
+  for_each_type(list, [&](auto t) {
+    using L = typename decltype(t)::type;
+    for (const auto& k : shearcell::law_keys<L>()) {
+      auto field = k.field;
+      K b = number(std::string("contact.") + k.key,
+                   [field](Config& c, std::size_t) -> double& { return c.contact.template of<L>().*field; })
+                .unit(k.unit).def(law_params_t<L>{}.*field).doc(k.doc);
+      if (k.lo_open) b.gt(k.lo);
+      else b.ge(k.lo);
+      out.push_back(b);
+    }
+  });
+  return out;
+}
+
+// Puts `keys` right after the key `path` of t.
+void splice_after(std::vector<Key>& t, const std::string& path, const std::vector<Key>& keys) {
+  auto at = std::find_if(t.begin(), t.end(), [&](const Key& k) { return k.path == path; });
+  if (at == t.end()) throw std::logic_error("key table: no key " + path + " to splice the laws' keys after");
+  t.insert(at + 1, keys.begin(), keys.end());
 }
 
 std::vector<Key> ring_keys(const std::string& ring, double radius, double omega, const std::string& what) {
@@ -162,10 +191,6 @@ std::vector<Key> make_table() {
                "a law whose t_c depends on the speed: its exact collision at the scene's impact speed)"),
       choice("contact.tangential_law", choices_of(TangentialLaws{}), FIELD(c.laws.tangential))
           .def("regularized").doc("the tangential force"),
-      number("contact.gamma_t", FIELD(c.contact.gamma_t)).unit("kg s-1").def(table_ii::kTangentialDamping).ge(0)
-          .doc("tangential damping of the regularized law, Eq. 4"),
-      number("contact.alpha", FIELD(c.alpha)).def(0.5).ge(0)
-          .doc("k_t = alpha k_n, Eq. 5 (spring law only, which needs alpha > 0)"),
       number("contact.mu_disk", FIELD(c.mu_disk)).def(table_ii::kFriction).ge(0).doc("Coulomb coefficient disk-disk"),
       number("contact.mu_wall", FIELD(c.mu_wall)).def(table_ii::kFriction).ge(0).doc("Coulomb coefficient disk-smooth ring"),
       number("contact.mu_bump", FIELD(c.mu_bump)).def(table_ii::kFriction).ge(0).doc("Coulomb coefficient disk-bump"),
@@ -181,6 +206,12 @@ std::vector<Key> make_table() {
                    [](const Config& c, std::size_t) -> json { return scene_of(c).walls_by_default(); })
           .doc("both rings present"),
   };
+  // The laws' own keys: the elastic and damping laws' after the normal contact's, the
+  // tangential laws' after the key that chooses one.
+  std::vector<Key> normal = law_keys(ElasticLaws{});
+  for (const Key& k : law_keys(DampingLaws{})) normal.push_back(k);
+  splice_after(t, "contact.e_n", normal);
+  splice_after(t, "contact.tangential_law", law_keys(TangentialLaws{}));
   for (auto& k : ring_keys("inner", table_ii::kInnerRadius, table_ii::kInnerOmega, "the inner ring (rotating in the paper)")) t.push_back(k);
   for (auto& k : ring_keys("outer", table_ii::kOuterRadius, 0.0, "the outer ring (at rest in the paper)")) t.push_back(k);
   const std::vector<Key> rest = {

@@ -1,5 +1,7 @@
 #include "model/derived.hpp"
 
+#include <type_traits>
+
 namespace shearcell {
 
 namespace {
@@ -43,6 +45,27 @@ bool has_history(const LawChoice& l) {
 
 bool speed_dependent(const LawChoice& l) {
   return visit_type(ElasticLaws{}, l.elastic, [](auto e) { return decltype(e)::type::speed_dependent; });
+}
+
+namespace {
+template <class L, class = void>
+struct has_resolve : std::false_type {};
+template <class L>
+struct has_resolve<L, std::void_t<decltype(&L::template resolve<ContactParams>)>> : std::true_type {};
+
+template <class List>
+void resolve_list(List list, ContactParams& p) {
+  for_each_type(list, [&](auto t) {
+    using L = typename decltype(t)::type;
+    if constexpr (has_resolve<L>::value) L::resolve(p, p.template of<L>());
+  });
+}
+}  // namespace
+
+void resolve_law_params(ContactParams& p) {
+  resolve_list(ElasticLaws{}, p);
+  resolve_list(DampingLaws{}, p);
+  resolve_list(TangentialLaws{}, p);
 }
 
 double elastic_energy(const LawChoice& l, const ContactParams& p, double delta) {

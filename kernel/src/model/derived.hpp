@@ -18,6 +18,9 @@ std::string collision_check(const LawChoice& l, const ContactParams& p, double m
 std::string tangential_check(const LawChoice& l, const ContactParams& p);
 bool has_history(const LawChoice& l);
 bool speed_dependent(const LawChoice& l);  // t_c depends on the impact speed
+// Fills every law's derived parameters from the given ones (each law's resolve(), in list
+// order), chosen or not: a law's block is then what the key table's values give it.
+void resolve_law_params(ContactParams& p);
 double elastic_energy(const LawChoice& l, const ContactParams& p, double delta);
 
 }  // namespace shearcell

@@ -42,8 +42,7 @@ struct Config {
   double density = 1060, height = 0.006, gravity = 9.81;
 
   LawChoice laws;             // indices into the law lists of model/laws/laws.hpp
-  ContactParams contact;      // the keys contact.*; k_t filled from alpha
-  double alpha = 0.5;
+  ContactParams contact;      // the keys contact.*, each law's own resolved
   double e_n_requested = -1;  // < 0: gamma_n given
   double mu_disk = table_ii::kFriction, mu_wall = table_ii::kFriction, mu_bump = table_ii::kFriction;
 

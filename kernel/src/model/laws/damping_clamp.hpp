@@ -9,8 +9,8 @@ namespace shearcell {
 struct ClampDashpot {
   static constexpr const char* name = "clamp";
   static constexpr const char* doc = "f_n = elastic + gamma_n v_n; where that would attract, f_n = 0";
-  template <class T>
-  static T total(const ContactParams& p, T elastic, T vn) {
+  template <class T, class P>
+  static T total(const P& p, T elastic, T vn) {
     const T sum = elastic + T(p.gamma_n) * vn;
     return select(sum < T(0.0), T(0.0), sum);
   }

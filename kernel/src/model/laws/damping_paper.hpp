@@ -10,8 +10,8 @@ struct PaperDashpot {
   static constexpr const char* name = "paper";
   static constexpr const char* doc =
       "f_n = elastic + gamma_n v_n; where that would attract, the dashpot is dropped (f_n = elastic)";
-  template <class T>
-  static T total(const ContactParams& p, T elastic, T vn) {
+  template <class T, class P>
+  static T total(const P& p, T elastic, T vn) {
     const T sum = elastic + T(p.gamma_n) * vn;
     return select(sum < T(0.0), elastic, sum);
   }

@@ -23,24 +23,29 @@ struct HertzSpring {
   static constexpr const char* unit = "N m-3/2";
   static constexpr bool speed_dependent = true;
 
-  template <class T>
-  static T force(const ContactParams& p, T delta) {
+  template <class T, class P>
+  static T force(const P& p, T delta) {
     // The pass masks entries with delta <= 0; the clamp keeps them finite (no NaN, no FP flag).
     return T(p.k_n) * delta * vsqrt(vmax(delta, T(0.0)));
   }
-  static double energy(const ContactParams& p, double delta) { return 0.4 * p.k_n * delta * delta * std::sqrt(delta); }
+  template <class P>
+  static double energy(const P& p, double delta) { return 0.4 * p.k_n * delta * delta * std::sqrt(delta); }
 
   // The undamped collision; e_n has no closed form with damping (NaN).
-  static Collision formula(const ContactParams& p, double m, double v) {
+  template <class P>
+  static Collision formula(const P& p, double m, double v) {
     const double I = std::sqrt(M_PI) * std::tgamma(0.4) / (2.5 * std::tgamma(0.9));
     const double delta_max = std::pow(1.25 * m * v * v / p.k_n, 0.4);
     return {2 * I * delta_max / v, p.gamma_n == 0 ? 1.0 : NAN};
   }
 
-  static std::string check(const ContactParams&, double) { return ""; }
+  template <class P>
+  static std::string check(const P&, double) {
+    return "";
+  }
 
-  template <class D>
-  static Collision exact(const ContactParams& p, double m, double v) {
+  template <class D, class P>
+  static Collision exact(const P& p, double m, double v) {
     const Collision f = formula(p, m, v);
     if (p.gamma_n == 0) return f;
     return numeric_head_on<HertzSpring, D>(p, m, v, f.t_c);
@@ -48,9 +53,9 @@ struct HertzSpring {
 
   // The gamma_n whose exact collision at speed v rebounds with e (bisection; e_n falls
   // with gamma_n).
-  template <class D>
-  static double gamma_for(const ContactParams& p, double e, double m, double v) {
-    ContactParams q = p;
+  template <class D, class P>
+  static double gamma_for(const P& p, double e, double m, double v) {
+    P q = p;
     auto restitution = [&](double g) {
       q.gamma_n = g;
       return exact<D>(q, m, v).e_n;

@@ -11,6 +11,7 @@
 #include "model/laws/damping_clamp.hpp"
 #include "model/laws/damping_paper.hpp"
 #include "model/laws/head_on.hpp"
+#include "base/number_text.hpp"
 #include "model/laws/params.hpp"
 
 namespace shearcell {
@@ -21,11 +22,12 @@ struct LinearSpring {
   static constexpr const char* unit = "N m-1";
   static constexpr bool speed_dependent = false;
 
-  template <class T>
-  static T force(const ContactParams& p, T delta) {
+  template <class T, class P>
+  static T force(const P& p, T delta) {
     return T(p.k_n) * delta;
   }
-  static double energy(const ContactParams& p, double delta) { return 0.5 * p.k_n * delta * delta; }
+  template <class P>
+  static double energy(const P& p, double delta) { return 0.5 * p.k_n * delta * delta; }
 
   static Collision oscillator(double k, double g, double m) {
     const double eta = g / (2 * m);
@@ -33,9 +35,11 @@ struct LinearSpring {
     const double tc = M_PI / w;
     return {tc, std::exp(-eta * tc)};
   }
-  static Collision formula(const ContactParams& p, double m, double) { return oscillator(p.k_n, p.gamma_n, m); }
+  template <class P>
+  static Collision formula(const P& p, double m, double) { return oscillator(p.k_n, p.gamma_n, m); }
 
-  static std::string check(const ContactParams& p, double m) {
+  template <class P>
+  static std::string check(const P& p, double m) {
     const double crit = 2.0 * std::sqrt(p.k_n * m);
     if (p.gamma_n < crit) return "";
     return "gamma_n = " + number_text(p.gamma_n) + " kg/s is at or above critical damping (" + number_text(crit) +
@@ -44,8 +48,8 @@ struct LinearSpring {
 
   // gamma_n that gives restitution e under the paper's formula:
   // eta t_c = -ln e with t_c = pi / sqrt(w0^2 - eta^2)  =>  eta = -ln e w0 / sqrt(pi^2 + ln^2 e).
-  template <class D>
-  static double gamma_for(const ContactParams& p, double e, double m, double) {
+  template <class D, class P>
+  static double gamma_for(const P& p, double e, double m, double) {
     const double l = std::log(e);
     const double eta = -l * std::sqrt(p.k_n / m) / std::sqrt(M_PI * M_PI + l * l);
     return 2 * m * eta;
@@ -54,8 +58,8 @@ struct LinearSpring {
   // Overlap x(t) = (v/w) e^{-eta t} sin(w t) while the damped law holds; the force
   // k x + g x' turns zero at w t1 = pi - atan(2 eta w / (w0^2 - 2 eta^2)). After t1: the
   // paper's rule leaves the undamped spring until x = 0; the clamp leaves free flight.
-  template <class D>
-  static Collision exact(const ContactParams& p, double m, double v) {
+  template <class D, class P>
+  static Collision exact(const P& p, double m, double v) {
     const double k = p.k_n, g = p.gamma_n;
     if (g == 0) return oscillator(k, 0, m);
     if constexpr (!std::is_same_v<D, PaperDashpot> && !std::is_same_v<D, ClampDashpot>) {

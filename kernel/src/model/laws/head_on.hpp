@@ -11,8 +11,8 @@
 
 namespace shearcell {
 
-template <class E, class D>
-Collision numeric_head_on(const ContactParams& p, double m, double v, double t_scale) {
+template <class E, class D, class P>
+Collision numeric_head_on(const P& p, double m, double v, double t_scale) {
   auto acc = [&](double x, double u) { return x > 0 ? -D::total(p, E::force(p, x), u) / m : 0.0; };
   auto rk4 = [&](double x, double u, double h) {
     const double a1 = acc(x, u);

@@ -10,11 +10,14 @@ struct NoTangential {
   static constexpr const char* name = "none";
   static constexpr const char* doc = "no tangential force";
   static constexpr bool has_history = false;
-  template <class T>
-  static T force(const ContactParams&, double, T, T, T&, double) {
+  template <class T, class P>
+  static T force(const P&, double, T, T, T&, double) {
     return T(0.0);
   }
-  static std::string check(const ContactParams&) { return ""; }
+  template <class P>
+  static std::string check(const P&) {
+    return "";
+  }
 };
 
 }  // namespace shearcell
