@@ -37,9 +37,10 @@ properties:
       k_n: {type: "number", exclusiveMinimum: 0.0, description: "normal stiffness, Eq. 1", x-unit: "N m-1 (linear), N m-3/2 (hertz)", default: 352.1}
       gamma_n: {type: "number", minimum: 0.0, description: "normal damping, Eq. 2", x-unit: "kg s-1", default: 0.19, x-exclusive-with: "contact.e_n"}
       e_n: {type: ["number", "null"], exclusiveMinimum: 0.0, maximum: 1.0, description: "restitution of a species-0 pair, from which gamma_n is derived (linear law: the paper's formula; a law whose t_c depends on the speed: its exact collision at the scene's impact speed)", default: null, x-absent: "contact.gamma_n applies", x-exclusive-with: "contact.gamma_n", x-resolved: "omitted: contact.gamma_n carries the resolved value"}
-      tangential_law: {enum: ["none", "regularized", "coulomb", "spring"], description: "the tangential force", default: "regularized"}
-      gamma_t: {type: "number", minimum: 0.0, description: "tangential damping of the regularized law, Eq. 4", x-unit: "kg s-1", default: 0.15}
-      alpha: {type: "number", minimum: 0.0, description: "k_t = alpha k_n, Eq. 5 (spring law only, which needs alpha > 0)", default: 0.5}
+      tangential_law: {enum: ["none", "regularized", "coulomb", "spring", "smooth"], description: "the tangential force", default: "regularized"}
+      gamma_t: {type: "number", minimum: 0.0, description: "tangential damping of the regularized law, Eq. 4 (read with contact.tangential_law regularized)", x-unit: "kg s-1", default: 0.15}
+      alpha: {type: "number", minimum: 0.0, description: "k_t = alpha k_n, Eq. 5; the spring needs alpha > 0 (read with contact.tangential_law spring)", default: 0.5}
+      v_smooth: {type: "number", exclusiveMinimum: 0.0, description: "slip speed of the smooth law: its force there is mu f_n / sqrt(2) (read with contact.tangential_law smooth)", x-unit: "m s-1", default: 0.001}
       mu_disk: {type: "number", minimum: 0.0, description: "Coulomb coefficient disk-disk", default: 0.44}
       mu_wall: {type: "number", minimum: 0.0, description: "Coulomb coefficient disk-smooth ring", default: 0.44}
       mu_bump: {type: "number", minimum: 0.0, description: "Coulomb coefficient disk-bump", default: 0.44}
@@ -101,7 +102,7 @@ properties:
       compression_steps: {type: "integer", minimum: 1, maximum: 1000, description: "the outer ring moves in by this many equal strokes, resting protocol.compression_pause after each but the last (a stepped compression: compress, relax, compress)", default: 1, x-scene: "couette"}
       compression_pause: {type: "number", minimum: 0.0, maximum: 1000000.0, description: "rest between two strokes of a stepped compression", x-unit: "s", default: 0.0, x-scene: "couette"}
       rotate_in_preparation: {type: "boolean", description: "the rings turn at their omega during compression and relaxation as well (the wheel already turning while the packing forms); their angle is omega (t - shear start) throughout", default: false, x-scene: "couette"}
-      preparation_tangential_law: {enum: ["same", "none", "regularized", "coulomb", "spring"], description: "the tangential force before the shear starts (compression and relaxation), e.g. static friction (spring, k_t = contact.alpha k_n) while the packing forms and contact.tangential_law after", default: "same", x-scene: "couette"}
+      preparation_tangential_law: {enum: ["same", "none", "regularized", "coulomb", "spring", "smooth"], description: "the tangential force before the shear starts (compression and relaxation), e.g. static friction (spring, k_t = contact.alpha k_n) while the packing forms and contact.tangential_law after", default: "same", x-scene: "couette"}
       shear_revolutions: {type: "number", exclusiveMinimum: 0.0, description: "length of the shear phase in revolutions of the faster ring", default: 2.0, x-exclusive-with: "protocol.shear_time", x-resolved: "omitted: protocol.shear_time carries the resolved value"}
       shear_time: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "length of the shear phase (particles: of the run)", x-unit: "s", default: null, x-absent: "shear_revolutions / (|omega| / 2 pi) of the faster ring", x-exclusive-with: "protocol.shear_revolutions"}
   numerics:

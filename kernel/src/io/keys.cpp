@@ -66,7 +66,7 @@ auto species_default(F field, json beyond) {
 // The keys the laws of a list own (model/laws/params.hpp), in list order; each key's default
 // is its law's Params initialiser.
 template <class List>
-std::vector<Key> law_keys(List list) {
+std::vector<Key> law_keys(List list, const std::string& choice) {
   std::vector<Key> out;
   for_each_type(list, [&](auto t) {
     using L = typename decltype(t)::type;
@@ -74,7 +74,8 @@ std::vector<Key> law_keys(List list) {
       auto field = k.field;
       K b = number(std::string("contact.") + k.key,
                    [field](Config& c, std::size_t) -> double& { return c.contact.template of<L>().*field; })
-                .unit(k.unit).def(law_params_t<L>{}.*field).doc(k.doc);
+                .unit(k.unit).def(law_params_t<L>{}.*field)
+                .doc(std::string(k.doc) + " (read with " + choice + " " + L::name + ")");
       if (k.lo_open) b.gt(k.lo);
       else b.ge(k.lo);
       out.push_back(b);
@@ -208,10 +209,10 @@ std::vector<Key> make_table() {
   };
   // The laws' own keys: the elastic and damping laws' after the normal contact's, the
   // tangential laws' after the key that chooses one.
-  std::vector<Key> normal = law_keys(ElasticLaws{});
-  for (const Key& k : law_keys(DampingLaws{})) normal.push_back(k);
+  std::vector<Key> normal = law_keys(ElasticLaws{}, "contact.elastic_law");
+  for (const Key& k : law_keys(DampingLaws{}, "contact.normal_law")) normal.push_back(k);
   splice_after(t, "contact.e_n", normal);
-  splice_after(t, "contact.tangential_law", law_keys(TangentialLaws{}));
+  splice_after(t, "contact.tangential_law", law_keys(TangentialLaws{}, "contact.tangential_law"));
   for (auto& k : ring_keys("inner", table_ii::kInnerRadius, table_ii::kInnerOmega, "the inner ring (rotating in the paper)")) t.push_back(k);
   for (auto& k : ring_keys("outer", table_ii::kOuterRadius, 0.0, "the outer ring (at rest in the paper)")) t.push_back(k);
   const std::vector<Key> rest = {

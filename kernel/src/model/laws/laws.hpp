@@ -39,6 +39,7 @@
 #include "model/laws/tangential_coulomb.hpp"
 #include "model/laws/tangential_none.hpp"
 #include "model/laws/tangential_regularized.hpp"
+#include "model/laws/tangential_smooth.hpp"
 #include "model/laws/tangential_spring.hpp"
 #include "base/type_list.hpp"
 
@@ -47,7 +48,8 @@ namespace shearcell {
 // The lists, in the order of their keys' choices (the defaults are in io/keys.cpp).
 using ElasticLaws = TypeList<LinearSpring, HertzSpring>;
 using DampingLaws = TypeList<PaperDashpot, ClampDashpot>;
-using TangentialLaws = TypeList<NoTangential, RegularizedFriction, CoulombFriction, TangentialSpring>;
+using TangentialLaws =
+    TypeList<NoTangential, RegularizedFriction, CoulombFriction, TangentialSpring, SmoothCoulombFriction>;
 
 // The parameters of a run's contact laws (keys contact.*). k_n and gamma_n are the normal
 // contact's, shared by the elastic law and the dashpot rule: Table II gives them as a pair,

@@ -21,7 +21,7 @@ struct TangentialSpring {
     double k_t = 0.0;    // N m-1, resolved: alpha k_n
   };
   static constexpr std::array<LawKey<Params>, 1> keys{
-      {{"alpha", &Params::alpha, "", 0.0, false, "k_t = alpha k_n, Eq. 5 (spring law only, which needs alpha > 0)"}}};
+      {{"alpha", &Params::alpha, "", 0.0, false, "k_t = alpha k_n, Eq. 5; the spring needs alpha > 0"}}};
   template <class P>
   static void resolve(const P& p, Params& own) {
     own.k_t = own.alpha * p.k_n;
