@@ -19,7 +19,7 @@ properties:
       additionalProperties: false
       properties:
         name: {type: ["string", "null"], description: "label", default: null, x-default: "small, large (Table II), species<i> after"}
-        diameter: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "disk diameter", x-unit: "m", default: null, x-default: "7.42e-3, 8.99e-3 (Table II); required after"}
+        diameter: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "disk diameter", x-unit: "m", default: null, x-default: "0.00742, 0.00899 (Table II); required after"}
         weight: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "weight G of one disk: the bottom friction, and m = G/g", x-unit: "N", default: null, x-default: "0.0036, 0.005 (Table II); required after"}
         count: {type: ["integer", "null"], minimum: 0, maximum: 2147483647, description: "number of disks (couette); with fill.phi the counts are scaled, keeping their ratio", default: null, x-default: "2511, 400 (Table II); 0 after"}
   mass_model: {enum: ["weight", "density"], description: "how a disk's mass follows from its species", default: "weight"}

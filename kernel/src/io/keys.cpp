@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/number_text.hpp"
 #include "io/config.hpp"
 #include "io/key_builder.hpp"
 #include "model/laws/laws.hpp"
@@ -54,6 +55,12 @@ std::string stiffness_unit() {
     u += (u.empty() ? "" : ", ") + std::string(decltype(e)::type::unit) + " (" + decltype(e)::type::name + ")";
   });
   return u;
+}
+
+// Table II's two values of a species field, for the docs: "small, large".
+template <class F>
+std::string table_pair(F text) {
+  return text(table_ii::kSpecies[0]) + ", " + text(table_ii::kSpecies[1]);
 }
 
 // Per-index default of a species field: Table II for the first two, `beyond` after them
@@ -148,24 +155,24 @@ std::vector<Key> make_table() {
           .derived("two: small and large, Table II", nullptr)
           .doc("disk species; the first is the reference one (d_small, and the pair e_n gives gamma_n for)"),
       string("species[].name", FIELD(c.species[i].name))
-          .derived("small, large (Table II), species<i> after",
+          .derived(table_pair([](const table_ii::SpeciesRow& s) { return std::string(s.name); }) + " (Table II), species<i> after",
                    [](const Config&, std::size_t i) -> json {
                      return i < 2 ? json(table_ii::kSpecies[i].name) : json("species" + std::to_string(i));
                    })
           .doc("label"),
       number("species[].diameter", FIELD(c.species[i].diameter))
           .unit("m").gt(0)
-          .derived("7.42e-3, 8.99e-3 (Table II); required after",
+          .derived(table_pair([](const table_ii::SpeciesRow& s) { return number_text(s.diameter); }) + " (Table II); required after",
                    species_default([](const table_ii::SpeciesRow& s) { return s.diameter; }, nullptr))
           .doc("disk diameter"),
       number("species[].weight", FIELD(c.species[i].weight))
           .unit("N").gt(0)
-          .derived("0.0036, 0.005 (Table II); required after",
+          .derived(table_pair([](const table_ii::SpeciesRow& s) { return number_text(s.weight); }) + " (Table II); required after",
                    species_default([](const table_ii::SpeciesRow& s) { return s.weight; }, nullptr))
           .doc("weight G of one disk: the bottom friction, and m = G/g"),
       integer("species[].count", FIELD(c.species[i].count))
           .ge(0).le(2147483647.0)
-          .derived("2511, 400 (Table II); 0 after", species_default([](const table_ii::SpeciesRow& s) { return s.count; }, 0))
+          .derived(table_pair([](const table_ii::SpeciesRow& s) { return std::to_string(s.count); }) + " (Table II); 0 after", species_default([](const table_ii::SpeciesRow& s) { return s.count; }, 0))
           .doc("number of disks (couette); with fill.phi the counts are scaled, keeping their ratio"),
 
       choice("mass_model", {{"weight", "m = G/g, the only reading that gives Table II's t_c and e_n"},
@@ -265,14 +272,14 @@ std::vector<Key> make_table() {
           .absent("t_c / tc_over_dt").exclusive("numerics.tc_over_dt")
           .doc("time step"),
       number("numerics.tc_over_dt", FIELD(c.tc_over_dt)).ge(10).omit()
-          .derived("the preset's, else 60 (Table II)",
-                   [](const Config& c, std::size_t) -> json { return preset_or(c, &Preset::tc_over_dt, 60.0); })
+          .derived("the preset's, else " + number_text(table_ii::kTcOverDt) + " (Table II)",
+                   [](const Config& c, std::size_t) -> json { return preset_or(c, &Preset::tc_over_dt, table_ii::kTcOverDt); })
           .doc("dt = t_c / tc_over_dt, t_c of the shortest contact (the lightest pair of disks, or a disk and a "
                "wall); at least 10, and 20 with gear (docs/accuracy.md)"),
       choice("numerics.integrator", choices_of(Integrators{}), FIELD(c.integrator))
-          .derived("the preset's, else verlet (Table II)",
+          .derived(std::string("the preset's, else ") + table_ii::kIntegrator + " (Table II)",
                    [](const Config& c, std::size_t) -> json {
-                     return std::string(preset_or<const char*>(c, &Preset::integrator, "verlet"));
+                     return std::string(preset_or<const char*>(c, &Preset::integrator, table_ii::kIntegrator));
                    })
           .doc("the time integrator"),
       number("numerics.skin", FIELD(c.skin)).unit("m").gt(0)

@@ -20,6 +20,8 @@ inline constexpr double kStiffness = 352.1;     // k_n, N m-1
 inline constexpr double kNormalDamping = 0.19;  // gamma_n, kg s-1
 inline constexpr double kTangentialDamping = 0.15;  // gamma_t, kg s-1
 inline constexpr double kFriction = 0.44;       // mu, disk-disk and disk-wall
-inline constexpr double kPaperPhi = 0.811;      // what the paper calls this cell's packing fraction
+inline constexpr double kPaperPhi = 0.811;
+inline constexpr double kTcOverDt = 60.0;          // t_c / dt of the paper's runs
+inline constexpr const char* kIntegrator = "verlet";  // its integrator, after comparing several      // what the paper calls this cell's packing fraction
 
 }  // namespace shearcell::table_ii

@@ -5,6 +5,8 @@
 #pragma once
 #include <string>
 
+#include "model/table_ii.hpp"
+
 namespace shearcell {
 
 struct Preset {
@@ -19,7 +21,7 @@ inline constexpr Preset kPresets[] = {
     // Euler at 10 is inside too at the same cost per step, with a contact time 3.5 times as far off
     {"fast", "velocity Verlet at t_c/dt = 10: reference-cell profiles inside the seed noise, 4x cheaper than paper",
      "verlet", 10.0},
-    {"paper", "velocity Verlet at t_c/dt = 60, Table II", "verlet", 60.0},
+    {"paper", "velocity Verlet at t_c/dt = 60, Table II", table_ii::kIntegrator, table_ii::kTcOverDt},
     {"converged", "velocity Verlet at t_c/dt = 200, the trade-off sweep's reference", "verlet", 200.0},
 };
 
