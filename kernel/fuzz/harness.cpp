@@ -100,7 +100,7 @@ std::string checkpoint_seed() {
   std::filesystem::create_directories(dir);
   const std::string out = (dir / "seed.h5").string();
   Simulation sim(parse_config(cell()));
-  if (sim.run({out, false, sim.schedule().shear_start + 0.07, false}) != kInterrupted)
+  if (sim.run({out, false, sim.schedule().start_of(kShear) + 0.07, false}) != kInterrupted)
     throw std::logic_error("the seed run was not interrupted");
   auto slurp = [](const std::string& f) {
     std::ifstream in(f, std::ios::binary);

@@ -47,7 +47,7 @@ struct Fixture {
       EXPECT_EQ(sim.run(straight_run(straight)), kOk);
     }
     Simulation sim(parse_config(small_cell()));
-    stop_at = sim.schedule().shear_start + 0.35;  // after two checkpoints and some snapshots
+    stop_at = sim.schedule().start_of(kShear) + 0.35;  // after two checkpoints and some snapshots
     EXPECT_EQ(sim.run(stopped_at(out, stop_at)), kInterrupted);
     state = slurp(out + ".ckpt");
     data = slurp(out + ".ckpt.data");

@@ -14,6 +14,7 @@
 #include "collision_scan.hpp"
 #include "helpers.hpp"
 #include "io/config.hpp"
+#include "world/scene_couette.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;
@@ -58,7 +59,7 @@ struct Balance {
 Balance shear_with_balance(Simulation& sim, const std::function<void(const ObservableRow&)>& look = {}) {
   sim.init();
   const World& w = sim.world();
-  sim.advance(std::lround(sim.schedule().shear_start / w.dt) - w.step);
+  sim.advance(std::lround(sim.schedule().start_of(kShear) / w.dt) - w.step);
   Balance b;
   b.e0 = -1;
   const long n = sim.total_steps();
@@ -147,7 +148,7 @@ TEST(Extremes, DissipationNeverAddsEnergyAtEitherRestitution) {
     nlohmann::json cfg = small_cell({{"contact", {{"gamma_n", nullptr}, {"e_n", e_n}}},
                                      {"walls", {{"inner", {{"omega", 0.0}}}}}});
     Simulation sim(parse_config(cfg));
-    const double t_rest = sim.schedule().compression_end;
+    const double t_rest = sim.schedule().phase(CouetteScene::kCompression).end;
     double lowest = INFINITY, first = -1, last = 0;
     run_all(sim, 50, [&](const ObservableRow& o) {
       if (sim.world().t <= t_rest) return;

@@ -7,6 +7,7 @@
 
 #include "helpers.hpp"
 #include "io/config.hpp"
+#include "world/scene_couette.hpp"
 
 using namespace shearcell;
 using namespace shearcell::testing;
@@ -25,6 +26,8 @@ nlohmann::json cell(nlohmann::json protocol) {
           {"output", {{"snapshots", {{"count", 0}}}, {"progress_interval", 1e6}}}};
 }
 
+double compression_end(const Simulation& sim) { return sim.schedule().phase(CouetteScene::kCompression).end; }
+
 }  // namespace
 
 TEST(Preparation, SteppedCompressionRestsBetweenEqualStrokes) {
@@ -32,42 +35,44 @@ TEST(Preparation, SteppedCompressionRestsBetweenEqualStrokes) {
   Simulation plain(parse_config(cell({})));
   Simulation sim(parse_config(cell({{"compression_steps", 3}, {"compression_pause", pause}})));
   const Schedule& s = sim.schedule();
-  const double travel = s.fill_radius - 0.09, stroke = travel / (3 * rate);
-  EXPECT_DOUBLE_EQ(plain.schedule().compression_end, travel / rate);
-  EXPECT_NEAR(s.compression_end, travel / rate + 2 * pause, 1e-12);
-  EXPECT_NEAR(s.shear_start, s.compression_end + 0.2, 1e-12);
   World& w = sim.world();
+  const double fill = CouetteScene().fill_radius(w.cfg), end = compression_end(sim);
+  const double travel = fill - 0.09, stroke = travel / (3 * rate);
+  EXPECT_DOUBLE_EQ(compression_end(plain), travel / rate);
+  EXPECT_NEAR(end, travel / rate + 2 * pause, 1e-12);
+  EXPECT_NEAR(s.start_of(kShear), end + 0.2, 1e-12);
   auto at = [&](double t) {
     set_rings(w, s, t);
     return std::pair{w.outer.radius, w.outer.radial_speed};
   };
   // half way through the first stroke, in the first rest, in the second stroke, in the second rest
-  EXPECT_NEAR(at(0.5 * stroke).first, s.fill_radius - rate * 0.5 * stroke, 1e-12);
+  EXPECT_NEAR(at(0.5 * stroke).first, fill - rate * 0.5 * stroke, 1e-12);
   EXPECT_DOUBLE_EQ(at(0.5 * stroke).second, -rate);
-  EXPECT_NEAR(at(stroke + 0.5 * pause).first, s.fill_radius - travel / 3, 1e-12);
+  EXPECT_NEAR(at(stroke + 0.5 * pause).first, fill - travel / 3, 1e-12);
   EXPECT_DOUBLE_EQ(at(stroke + 0.5 * pause).second, 0.0);
-  EXPECT_NEAR(at(1.5 * stroke + pause).first, s.fill_radius - travel / 2, 1e-12);
-  EXPECT_NEAR(at(2 * stroke + 1.5 * pause).first, s.fill_radius - 2 * travel / 3, 1e-12);
+  EXPECT_NEAR(at(1.5 * stroke + pause).first, fill - travel / 2, 1e-12);
+  EXPECT_NEAR(at(2 * stroke + 1.5 * pause).first, fill - 2 * travel / 3, 1e-12);
   EXPECT_DOUBLE_EQ(at(2 * stroke + 1.5 * pause).second, 0.0);
-  EXPECT_NEAR(at(s.compression_end - 1e-9).first, 0.09, 1e-9);
-  EXPECT_DOUBLE_EQ(at(s.compression_end).first, 0.09);
+  EXPECT_NEAR(at(end - 1e-9).first, 0.09, 1e-9);
+  EXPECT_DOUBLE_EQ(at(end).first, 0.09);
 }
 
 TEST(Preparation, RotatingRingsTurnFromTheStartWithTheirShearAngle) {
   Simulation sim(parse_config(cell({{"rotate_in_preparation", true}})));
   const Schedule& s = sim.schedule();
   World& w = sim.world();
-  for (double t : {0.0, 0.5 * s.compression_end, s.compression_end + 0.1, s.shear_start + 0.1}) {
+  const double shear_start = s.start_of(kShear);
+  for (double t : {0.0, 0.5 * compression_end(sim), compression_end(sim) + 0.1, shear_start + 0.1}) {
     set_rings(w, s, t);
     EXPECT_DOUBLE_EQ(w.inner.omega, 1.0) << "t = " << t;
-    EXPECT_NEAR(w.inner.angle, 1.0 * (t - s.shear_start), 1e-12) << "t = " << t;
+    EXPECT_NEAR(w.inner.angle, 1.0 * (t - shear_start), 1e-12) << "t = " << t;
   }
   // the default: at rest until the shear starts, then the same angle
   Simulation plain(parse_config(cell({})));
   World& p = plain.world();
-  set_rings(p, plain.schedule(), 0.5 * plain.schedule().compression_end);
+  set_rings(p, plain.schedule(), 0.5 * compression_end(plain));
   EXPECT_EQ(p.inner.omega, 0.0);
-  set_rings(p, plain.schedule(), plain.schedule().shear_start + 0.1);
+  set_rings(p, plain.schedule(), plain.schedule().start_of(kShear) + 0.1);
   EXPECT_NEAR(p.inner.angle, 0.1, 1e-12);
 }
 
@@ -89,7 +94,7 @@ TEST(Preparation, PreparationLawActsUntilTheShearStarts) {
     EXPECT_GT(sliding, 20);
     return static_cast<double>(at_cap) / std::max(sliding, 1);
   };
-  const long shear = std::lround(sim.schedule().shear_start / w.dt);
+  const long shear = std::lround(sim.schedule().start_of(kShear) / w.dt);
   sim.advance(shear - 100);
   sim.observe();
   EXPECT_EQ(share_at_cap(), 1.0) << "before the shear: Eq. 3";
@@ -101,10 +106,10 @@ TEST(Preparation, PreparationLawActsUntilTheShearStarts) {
 TEST(Preparation, OneStrokeIgnoresThePause) {
   // a pause comes after each stroke but the last: one stroke is the plain compression, step for step
   Simulation a(parse_config(cell({}))), b(parse_config(cell({{"compression_pause", 0.5}})));
-  EXPECT_EQ(a.schedule().compression_end, b.schedule().compression_end);
+  EXPECT_EQ(compression_end(a), compression_end(b));
   a.init();
   b.init();
-  const long n = std::lround(a.schedule().shear_start / a.world().dt) + 500;
+  const long n = std::lround(a.schedule().start_of(kShear) / a.world().dt) + 500;
   a.advance(n);
   b.advance(n);
   for (std::size_t i = 0; i < a.world().d.n; ++i) {

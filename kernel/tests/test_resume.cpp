@@ -27,7 +27,7 @@ TEST(Resume, InterruptedRunGivesTheSameFileBitForBit) {
   double stop_at = 0;
   {
     Simulation sim(parse_config(spring_cell()));
-    stop_at = sim.schedule().shear_start + 0.45;  // after a checkpoint and some snapshots
+    stop_at = sim.schedule().start_of(kShear) + 0.45;  // after a checkpoint and some snapshots
     ASSERT_EQ(sim.run(stopped_at(b, stop_at)), kInterrupted);
   }
   EXPECT_FALSE(fs::exists(b)) << "an interrupted run must not leave a result file";

@@ -51,7 +51,7 @@ TEST(Threads, AnInterruptedTwoThreadRunResumesBitForBit) {
   }
   {
     Simulation sim(parse_config(spring_cell(2)));
-    ASSERT_EQ(sim.run(stopped_at(dir / "resumed.h5", sim.schedule().shear_start + 0.45)), kInterrupted);
+    ASSERT_EQ(sim.run(stopped_at(dir / "resumed.h5", sim.schedule().start_of(kShear) + 0.45)), kInterrupted);
   }
   {
     Simulation sim(parse_config(spring_cell(2)));
@@ -72,7 +72,7 @@ TEST(Threads, TwoThreadsGiveTheOneThreadForcesToRounding) {
   };
   Simulation src(cell(1));
   src.init();
-  src.advance(std::lround((src.schedule().shear_start + 0.05) / src.world().dt));
+  src.advance(std::lround((src.schedule().start_of(kShear) + 0.05) / src.world().dt));
   const DiskState state = capture(src);
   Simulation one(cell(1)), two(cell(2));
   transplant(state, one, true);
@@ -94,7 +94,7 @@ TEST(Threads, RecordingStepsDoNotChangeTheTwoThreadTrajectory) {
   Simulation plain(parse_config(spring_cell(2))), recorded(parse_config(spring_cell(2)));
   plain.init();
   recorded.init();
-  const long steps = std::lround((plain.schedule().shear_start + 0.05) / plain.world().dt);
+  const long steps = std::lround((plain.schedule().start_of(kShear) + 0.05) / plain.world().dt);
   plain.advance(steps);
   long done = 0;
   while (done < steps) {

@@ -47,7 +47,7 @@ void check_run_size(Config& c, const Schedule& s) {
                       ": the region the disks can reach is " + number_text(2 * s.extent) + " m across, " + number_text(cells) +
                       " neighbour cells of " + number_text(2 * rmax + c.skin) + " m, more than " + number_text(kMaxGridCells));
   c.derived["steps"] = static_cast<std::int64_t>(steps);
-  c.derived["shear_start"] = s.shear_start;
+  c.derived["shear_start"] = s.start_of(kShear);
 }
 
 }  // namespace
@@ -217,7 +217,11 @@ static void derive(Config& c) {
   if (c.e_n_requested > 0) c.derived["gamma_n_from_e_n"] = c.e_n_requested;
   // k_t is the spring's, the one tangential law with history (its elongation).
   c.derived["k_t"] = needs_history(c) ? c.contact.k_t : 0.0;
-  check_run_size(c, scene.schedule(c));
+  {
+    const Schedule s = scene.schedule(c);
+    s.check();
+    check_run_size(c, s);
+  }
   c.derived["dt"] = c.dt;
   c.derived["tc_over_dt"] = c.tc_over_dt;
   c.derived["tc_over_dt_pair"] = tc_pair;

@@ -236,11 +236,17 @@ std::string build_image(const World& w, const OutputBuffers& out, const RunInfo&
     H scene = group(f, "scene");
     dataset(scene, "initial_position", out.initial_pos.data(), {out.initial_pos.size() / 2, 2}, "m");
     dataset(scene, "compressed_position", out.compressed_pos.data(), {out.compressed_pos.size() / 2, 2}, "m");
+    // The scene's phases in time order: their names as an attribute, and one group each.
     H phases = group(scene, "phases");
-    attr_num(phases, "compression_start", info.compression_start);
-    attr_num(phases, "compression_end", info.compression_end);
-    attr_num(phases, "relaxation_end", info.relaxation_end);
-    attr_num(phases, "shear_start", info.relaxation_end);
+    std::vector<std::string> names;
+    for (const Phase& p : info.phases) names.push_back(p.name);
+    attr_strings(phases, "names", names);
+    for (const Phase& p : info.phases) {
+      H g = group(phases, p.name.c_str());
+      attr_num(g, "start", p.start);
+      attr_num(g, "end", p.end);
+      attr_string(g, "unit", "s");
+    }
   }
   {
     H params = group(f, "parameters");

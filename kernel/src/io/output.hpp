@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "world/scene.hpp"
 #include "world/world.hpp"
 
 namespace shearcell {
@@ -50,7 +51,7 @@ struct OutputBuffers {
 
 struct RunInfo {
   std::string git_revision;
-  double compression_start = 0, compression_end = 0, relaxation_end = 0;
+  std::vector<Phase> phases;  // the scene's schedule, written as /scene/phases
 };
 
 // Builds the file in memory, seals it with its checksum and writes it atomically

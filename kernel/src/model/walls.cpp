@@ -6,7 +6,7 @@ namespace shearcell {
 
 Ring make_ring(const RingConfig& rc, bool inner, double initial_radius) {
   Ring r;
-  r.radius = initial_radius;
+  r.radius = r.start_radius = initial_radius;
   r.inner = inner;
   r.bump_radius = rc.bump_radius;
   r.bump_offset = rc.bump_offset;

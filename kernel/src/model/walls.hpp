@@ -17,6 +17,7 @@ struct RingConfig {
 
 struct Ring {
   double radius = 0;      // current radius of the smooth cylinder
+  double start_radius = 0;  // its radius at t = 0 (a scene that moves the ring starts it there)
   double radial_speed = 0;
   double angle = 0;       // rotation since t = 0
   double omega = 0;       // current angular velocity

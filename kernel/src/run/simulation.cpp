@@ -123,19 +123,32 @@ void Simulation::record(bool snapshot, bool observable) {
 }
 
 int Simulation::run(const RunOptions& o) {
+  const Events e = plan_events(o);
+  install_interrupt_handlers();
+  Loop l = start_or_resume(o, e);
+  if (!time_loop(o, e, l)) return kInterrupted;
+  finish(o, e, l);
+  return kOk;
+}
+
+Simulation::Events Simulation::plan_events(const RunOptions& o) const {
   const Config& c = w_.cfg;
-  const long n_end = total_steps();
-  const long shear_step = to_step(s_.shear_start, w_.dt);
+  Events e;
+  e.end = total_steps();
+  const double shear_start = s_.start_of(kShear);
+  e.shear = to_step(shear_start, w_.dt);
   // intervals longer than the run mean "once": capped there, so that the step counts fit
   const double span = s_.end + w_.dt;
-  const long obs_every = std::max(1L, to_step(std::min(c.observables_interval, span), w_.dt));
-  const long ckpt_every = std::max(1L, to_step(std::min(c.checkpoint_interval, span), w_.dt));
-  const long stop_step = o.stop_at >= 0 ? to_step(std::min(o.stop_at, span), w_.dt) : -1;
-  std::vector<long> snaps;
+  e.obs_every = std::max(1L, to_step(std::min(c.observables_interval, span), w_.dt));
+  e.ckpt_every = std::max(1L, to_step(std::min(c.checkpoint_interval, span), w_.dt));
+  e.stop = o.stop_at >= 0 ? to_step(std::min(o.stop_at, span), w_.dt) : -1;
   for (int k = 0; k < c.snap_count; ++k)
-    snaps.push_back(to_step(s_.shear_start + c.snap_start + k * c.snap_interval, w_.dt));
+    e.snaps.push_back(to_step(shear_start + c.snap_start + k * c.snap_interval, w_.dt));
+  return e;
+}
 
-  install_interrupt_handlers();
+Simulation::Loop Simulation::start_or_resume(const RunOptions& o, const Events& e) {
+  const Config& c = w_.cfg;
   {
     const std::string cfg = c.resolved.dump();
     config_hash_ = Sha256::of(cfg.data(), cfg.size());
@@ -144,27 +157,27 @@ int Simulation::run(const RunOptions& o) {
   if (o.resume) {
     // The integrator state a checkpoint must hold: what init() would make (Gear: 9 per disk).
     const std::size_t integ = integrator_state_per_disk(c.integrator) * w_.d.n;
-    const CheckpointShape shape =
-        checkpoint_shape(w_, integ, n_end, snaps.size(), static_cast<std::size_t>(n_end / obs_every + 1), git_revision());
+    const CheckpointShape shape = checkpoint_shape(w_, integ, e.end, e.snaps.size(),
+                                                   static_cast<std::size_t>(e.end / e.obs_every + 1), git_revision());
     std::string why;
     try {
       read_checkpoint(o.out_path, shape);
       resumed = true;
-    } catch (const ConfigError& e) {
+    } catch (const ConfigError& err) {
       if (!o.or_start) throw;
-      why = e.what();
-    } catch (const DamagedFile& e) {
+      why = err.what();
+    } catch (const DamagedFile& err) {
       if (!o.or_start) throw;
-      why = e.what();
+      why = err.what();
     }
     if (!resumed) std::cerr << "shearcell: not resuming (" << why << "); starting afresh\n";
   }
   if (!resumed) {
     remove_checkpoint(o.out_path);
-    out_.snap_step.reserve(snaps.size());
-    out_.pos.reserve(snaps.size() * 2 * w_.d.n);
-    out_.vel.reserve(snaps.size() * 2 * w_.d.n);
-    out_.spin.reserve(snaps.size() * w_.d.n);
+    out_.snap_step.reserve(e.snaps.size());
+    out_.pos.reserve(e.snaps.size() * 2 * w_.d.n);
+    out_.vel.reserve(e.snaps.size() * 2 * w_.d.n);
+    out_.spin.reserve(e.snaps.size() * w_.d.n);
     out_.initial_pos.reserve(2 * w_.d.n);
     for (std::size_t i = 0; i < w_.d.n; ++i) {
       out_.initial_pos.push_back(w_.d.x[i]);
@@ -172,60 +185,73 @@ int Simulation::run(const RunOptions& o) {
     }
     init();
   }
-  std::size_t next_snap = 0;
-  while (next_snap < snaps.size() && snaps[next_snap] < w_.step) ++next_snap;
+  Loop l;
+  while (l.next_snap < e.snaps.size() && e.snaps[l.next_snap] < w_.step) ++l.next_snap;
+  l.step0 = w_.step;
+  l.wall0 = std::chrono::steady_clock::now();
+  return l;
+}
 
-  const auto wall0 = std::chrono::steady_clock::now();
-  auto last_progress = wall0;
-  const long step0 = w_.step;
+bool Simulation::time_loop(const RunOptions& o, const Events& e, Loop& l) {
+  auto last_progress = l.wall0;
   constexpr long kBatch = 2048;  // how often the clock and the interrupt flag are looked at
-  while (w_.step < n_end) {
+  while (w_.step < e.end) {
     const long s = w_.step;
-    if (s > step0 && s % ckpt_every == 0 && s != n_end) write_checkpoint(o.out_path);
-    if (interrupt_requested() || s == stop_step) {
+    if (s > l.step0 && s % e.ckpt_every == 0 && s != e.end) write_checkpoint(o.out_path);
+    if (interrupt_requested() || s == e.stop) {
       write_checkpoint(o.out_path);
       std::cerr << "shearcell: interrupted at t = " << w_.t << " s; continue with --resume\n";
-      return kInterrupted;
+      return false;
     }
-    if (s == shear_step && out_.compressed_pos.empty()) {
+    if (s == e.shear && out_.compressed_pos.empty()) {
       for (std::size_t i = 0; i < w_.d.n; ++i) {
         out_.compressed_pos.push_back(w_.d.x[i]);
         out_.compressed_pos.push_back(w_.d.y[i]);
       }
     }
-    const bool snap = next_snap < snaps.size() && snaps[next_snap] == s;
-    const bool obs = s % obs_every == 0;
+    const bool snap = l.next_snap < e.snaps.size() && e.snaps[l.next_snap] == s;
+    const bool obs = s % e.obs_every == 0;
     if (snap || obs) {
       record(snap, obs);
-      if (snap) ++next_snap;
+      if (snap) ++l.next_snap;
       continue;
     }
-    long next = std::min(n_end, (s / kBatch + 1) * kBatch);
-    next = std::min(next, (s / obs_every + 1) * obs_every);
-    next = std::min(next, (s / ckpt_every + 1) * ckpt_every);
-    if (next_snap < snaps.size()) next = std::min(next, snaps[next_snap]);
-    if (s < shear_step) next = std::min(next, shear_step);
-    if (stop_step > s) next = std::min(next, stop_step);
+    long next = std::min(e.end, (s / kBatch + 1) * kBatch);
+    next = std::min(next, (s / e.obs_every + 1) * e.obs_every);
+    next = std::min(next, (s / e.ckpt_every + 1) * e.ckpt_every);
+    if (l.next_snap < e.snaps.size()) next = std::min(next, e.snaps[l.next_snap]);
+    if (s < e.shear) next = std::min(next, e.shear);
+    if (e.stop > s) next = std::min(next, e.stop);
     stepper_->steps(w_, s_, next - s);
 
-    const auto now = std::chrono::steady_clock::now();
-    if (o.progress && std::chrono::duration<double>(now - last_progress).count() >= c.progress_interval) {
-      last_progress = now;
-      const double el = std::chrono::duration<double>(now - wall0).count();
-      const double rate = (w_.step - step0) / el;
-      const char* phase = w_.t < s_.compression_end ? "compression" : w_.t < s_.shear_start ? "relaxation" : "shear";
-      std::fprintf(stderr, "shearcell: t = %.2f s (%s) %5.1f%% %.0f steps/s ETA %s\n", w_.t, phase,
-                   100.0 * w_.step / n_end, rate, hms((n_end - w_.step) / rate).c_str());
+    if (o.progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last_progress).count() >= w_.cfg.progress_interval) {
+        last_progress = now;
+        progress_line(e, l);
+      }
     }
   }
+  return true;
+}
+
+void Simulation::progress_line(const Events& e, const Loop& l) const {
+  const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - l.wall0).count();
+  const double rate = (w_.step - l.step0) / el;
+  std::fprintf(stderr, "shearcell: t = %.2f s (%s) %5.1f%% %.0f steps/s ETA %s\n", w_.t, s_.phase_at(w_.t).name.c_str(),
+               100.0 * w_.step / e.end, rate, hms((e.end - w_.step) / rate).c_str());
+}
+
+void Simulation::finish(const RunOptions& o, const Events& e, Loop& l) {
+  const Config& c = w_.cfg;
   // The last snapshot may fall on the end of shear (the config allows it), a step the loop
-  // above never stands on; anything left unrecorded would be a file short of its schedule.
-  if (next_snap < snaps.size() && snaps[next_snap] == w_.step) {
+  // never stands on; anything left unrecorded would be a file short of its schedule.
+  if (l.next_snap < e.snaps.size() && e.snaps[l.next_snap] == w_.step) {
     record(true, false);
-    ++next_snap;
+    ++l.next_snap;
   }
-  if (next_snap != snaps.size())
-    throw std::logic_error("snapshot " + std::to_string(next_snap) + " at step " + std::to_string(snaps[next_snap]) +
+  if (l.next_snap != e.snaps.size())
+    throw std::logic_error("snapshot " + std::to_string(l.next_snap) + " at step " + std::to_string(e.snaps[l.next_snap]) +
                            " lies beyond the run's last step " + std::to_string(w_.step));
   // a file short of its schedule is never written (its snapshots are what the analysis averages)
   if (out_.snap_time.size() != static_cast<std::size_t>(c.snap_count))
@@ -236,16 +262,15 @@ int Simulation::run(const RunOptions& o) {
       out_.compressed_pos.push_back(w_.d.x[i]);
       out_.compressed_pos.push_back(w_.d.y[i]);
     }
-  RunInfo info{git_revision(), 0.0, s_.compression_end, s_.shear_start};
+  const RunInfo info{git_revision(), s_.phases};
   check_finite_output(out_);
   write_h5md(o.out_path, w_, out_, info);
   remove_checkpoint(o.out_path);
   if (o.progress) {
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - l.wall0).count();
     std::fprintf(stderr, "shearcell: done, %ld steps in %.1f s (%.2f ns per particle-step), wrote %s\n",
-                 w_.step - step0, el, el * 1e9 / std::max(1.0, double(w_.step - step0) * w_.d.n), o.out_path.c_str());
+                 w_.step - l.step0, el, el * 1e9 / std::max(1.0, double(w_.step - l.step0) * w_.d.n), o.out_path.c_str());
   }
-  return kOk;
 }
 
 // Checkpoints: io/checkpoint.hpp.

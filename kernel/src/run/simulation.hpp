@@ -1,8 +1,11 @@
-// A whole run: scene, time loop with its event schedule (snapshots, observables,
-// checkpoints, progress), and the final H5MD file.
+// A whole run: scene, time loop with its events (snapshots, observables, checkpoints,
+// progress), and the final H5MD file. run() plans the events, starts or resumes, steps to the
+// end of the schedule and writes the result.
 #pragma once
+#include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/checkpoint.hpp"
 #include "io/output.hpp"
@@ -53,6 +56,28 @@ class Simulation {
   long total_steps() const;
 
  private:
+  // The steps at which the time loop acts, from the schedule, the config and the options.
+  struct Events {
+    long end = 0;         // the last step
+    long shear = 0;       // the first step of the phase kShear
+    long obs_every = 1, ckpt_every = 1;
+    long stop = -1;       // RunOptions::stop_at as a step, or -1
+    std::vector<long> snaps;
+  };
+  // Where the time loop stands: the next snapshot to take, and the wall clock for progress.
+  struct Loop {
+    std::size_t next_snap = 0;
+    long step0 = 0;
+    std::chrono::steady_clock::time_point wall0;
+  };
+  Events plan_events(const RunOptions& o) const;
+  // From the checkpoint (with o.resume), else from the scene as built; positions the loop.
+  Loop start_or_resume(const RunOptions& o, const Events& e);
+  // Steps to e.end; false when interrupted (the checkpoint written).
+  bool time_loop(const RunOptions& o, const Events& e, Loop& l);
+  // The last snapshot, the checks of what was recorded, the result file.
+  void finish(const RunOptions& o, const Events& e, Loop& l);
+  void progress_line(const Events& e, const Loop& l) const;
   void record(bool snapshot, bool observable);
   void write_checkpoint(const std::string& out);
   void read_checkpoint(const std::string& out, const CheckpointShape& shape);

@@ -163,7 +163,7 @@ class PhasedStepper final : public Stepper {
   void restore_integrator(const std::vector<double>& s) override { main_->restore_integrator(s); }
 
  private:
-  static long shear_step(const World& w, const Schedule& s) { return std::lround(s.shear_start / w.dt); }
+  static long shear_step(const World& w, const Schedule& s) { return std::lround(s.start_of(kShear) / w.dt); }
   Stepper& at(const World& w, const Schedule& s) { return w.step < shear_step(w, s) ? *prep_ : *main_; }
   std::unique_ptr<Stepper> prep_, main_;
   Stepper* active_ = nullptr;

@@ -2,10 +2,43 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "world/scenes.hpp"
 
 namespace shearcell {
+
+const Phase& Schedule::phase(std::string_view name) const {
+  for (const Phase& p : phases)
+    if (p.name == name) return p;
+  std::string have;
+  for (const Phase& p : phases) have += (have.empty() ? "" : ", ") + p.name;
+  throw std::logic_error("the scene's schedule has no phase \"" + std::string(name) + "\" (its phases: " +
+                         (have.empty() ? "none" : have) + ")");
+}
+
+const Phase& Schedule::phase_at(double t) const {
+  if (phases.empty()) throw std::logic_error("the scene's schedule has no phases");
+  for (const Phase& p : phases)
+    if (t < p.end) return p;
+  return phases.back();
+}
+
+void Schedule::check() const {
+  auto fail = [](const std::string& why) { throw std::logic_error("the scene's schedule: " + why); };
+  if (phases.empty()) fail("no phases");
+  double t = 0;
+  for (std::size_t k = 0; k < phases.size(); ++k) {
+    const Phase& p = phases[k];
+    if (p.name.empty()) fail("phase " + std::to_string(k) + " has no name");
+    for (std::size_t j = 0; j < k; ++j)
+      if (phases[j].name == p.name) fail("two phases named " + p.name);
+    if (p.start != t) fail("phase " + p.name + " does not start where the one before it ends");
+    if (!(p.end >= p.start)) fail("phase " + p.name + " ends before it starts");
+    t = p.end;
+  }
+  if (t != end) fail("the last phase does not end with the run");
+}
 
 const Scene& scene_of(const Config& c) {
   const Scene* s = visit_type(Scenes{}, c.scene, [](auto t) -> const Scene* {
@@ -18,7 +51,9 @@ const Scene& scene_of(const Config& c) {
 
 Schedule build_scene(World& w) {
   w.scene = &scene_of(w.cfg);
-  return w.scene->build(w);
+  Schedule s = w.scene->build(w);
+  s.check();
+  return s;
 }
 
 void set_rings(World& w, const Schedule& s, double t) { w.scene->set_boundaries(w, s, t); }
@@ -35,57 +70,35 @@ void set_mass(World& w, std::size_t i, double mass) {
   d.weight[i] = mass * w.cfg.gravity;
 }
 
-void move_rings(World& w, const Schedule& s, double t) {
+bool ring_moving(const Ring& r) { return r.omega != 0 || r.radial_speed != 0; }
+
+void turn_rings(World& w, double shear_start, double t) {
   const Config& c = w.cfg;
-  Ring& in = w.inner;
-  Ring& out = w.outer;
-  const bool was_moving_in = in.omega != 0 || in.radial_speed != 0;
-  const bool was_moving_out = out.omega != 0 || out.radial_speed != 0;
-  if (t < s.compression_end) {
-    if (c.compression_steps == 1) {
-      out.radius = s.fill_radius - c.compression_rate * t;
-      out.radial_speed = -c.compression_rate;
-    } else {
-      // strokes of equal length, each followed by a rest of compression_pause but the last
-      const double stroke = (s.fill_radius - c.outer.radius) / (c.compression_rate * c.compression_steps);
-      const double cycle = stroke + c.compression_pause;
-      const double k = std::min(std::floor(t / cycle), static_cast<double>(c.compression_steps - 1));
-      const double in_stroke = std::min(t - k * cycle, stroke);
-      out.radius = s.fill_radius - c.compression_rate * (k * stroke + in_stroke);
-      out.radial_speed = t - k * cycle < stroke ? -c.compression_rate : 0.0;
-    }
-    in.omega = out.omega = 0;
-    if (c.rotate_in_preparation) {
-      in.omega = c.inner.omega;
-      out.omega = c.outer.omega;
-      in.angle = c.inner.omega * (t - s.shear_start);
-      out.angle = c.outer.omega * (t - s.shear_start);
-    }
-  } else if (c.rotate_in_preparation) {
-    out.radius = c.outer.radius;
-    out.radial_speed = 0;
-    in.omega = c.inner.omega;
-    out.omega = c.outer.omega;
-    in.angle = c.inner.omega * (t - s.shear_start);
-    out.angle = c.outer.omega * (t - s.shear_start);
-  } else {
-    out.radius = c.outer.radius;
-    out.radial_speed = 0;
-    const bool shear = t >= s.shear_start;
-    in.omega = shear ? c.inner.omega : 0;
-    out.omega = shear ? c.outer.omega : 0;
-    in.angle = shear ? c.inner.omega * (t - s.shear_start) : 0;
-    out.angle = shear ? c.outer.omega * (t - s.shear_start) : 0;
-  }
-  // Bumps of a ring at rest stay where they are; a ring that just stopped is placed once.
-  if (was_moving_in || in.omega != 0 || t == 0) w.b.place(in, 0);
-  if (was_moving_out || out.omega != 0 || out.radial_speed != 0 || t == 0) w.b.place(out, 1);
+  const bool turning = c.rotate_in_preparation || t >= shear_start;
+  w.inner.omega = turning ? c.inner.omega : 0;
+  w.outer.omega = turning ? c.outer.omega : 0;
+  w.inner.angle = turning ? c.inner.omega * (t - shear_start) : 0;
+  w.outer.angle = turning ? c.outer.omega * (t - shear_start) : 0;
 }
 
-void finish_world(World& w, const Schedule& s) {
+void place_moving_bumps(World& w, bool was_moving_inner, bool was_moving_outer, double t) {
+  // Bumps of a ring at rest stay where they are; a ring that just stopped is placed once.
+  if (was_moving_inner || ring_moving(w.inner) || t == 0) w.b.place(w.inner, 0);
+  if (was_moving_outer || ring_moving(w.outer) || t == 0) w.b.place(w.outer, 1);
+}
+
+void rotate_rings(World& w, double shear_start, double t) {
+  const bool was_moving_in = ring_moving(w.inner), was_moving_out = ring_moving(w.outer);
+  w.outer.radius = w.cfg.outer.radius;
+  w.outer.radial_speed = 0;
+  turn_rings(w, shear_start, t);
+  place_moving_bumps(w, was_moving_in, was_moving_out, t);
+}
+
+void finish_world(World& w, const Schedule& s, double outer_radius) {
   const Config& c = w.cfg;
   w.inner = make_ring(c.inner, true, c.inner.radius);
-  w.outer = make_ring(c.outer, false, s.fill_radius);
+  w.outer = make_ring(c.outer, false, outer_radius);
   if (!c.walls_enabled) {
     w.inner.bump_angle0.clear();
     w.outer.bump_angle0.clear();

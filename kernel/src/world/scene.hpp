@@ -3,23 +3,46 @@
 // pairs it can form, the largest impact speed). One class per scene, each in its own file,
 // listed in world/scenes.hpp; the `scene` key picks one.
 //
+// A scene's schedule lists its phases by name, in time order and contiguous from t = 0 to the
+// end of the run (couette: compression, relaxation, shear; particles: shear). The shared code
+// knows one name, kShear: snapshot times count from its start, the preparation's contact law
+// holds before it, and the progress line and the run file (/scene/phases) name every phase.
+//
 // Adding a scene: a class deriving from Scene (its own .hpp/.cpp), an entry in world/scenes.hpp,
-// a test; keys only it reads go into the key table with .scene("name").
+// a schedule() whose phases include one named kShear (they may be of zero length, never
+// overlap, and have distinct names: Schedule::check), a test; keys only it reads go into the key table with
+// .scene("name").
 #pragma once
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "world/world.hpp"
 
 namespace shearcell {
 
+// The phase every scene that shears names, and whose start the time loop reads.
+inline constexpr const char* kShear = "shear";
+
+// One phase of a run: simulated times in s, start <= end.
+struct Phase {
+  std::string name;
+  double start = 0, end = 0;
+};
+
 struct Schedule {
-  double compression_end = 0;  // simulated time when the outer ring reaches its radius
-  double shear_start = 0;      // = end of relaxation
-  double end = 0;
-  double fill_radius = 0;      // the outer ring's radius at t = 0
-  double extent = 0;           // half side of a square centred on the axis that holds every particle
+  std::vector<Phase> phases;  // in time order, contiguous, from t = 0 to `end`
+  double end = 0;             // simulated time at which the run ends
+  double extent = 0;          // half side of a square centred on the axis that holds every particle
+
+  // The phase named `name`; throws std::logic_error listing the phases when there is none.
+  const Phase& phase(std::string_view name) const;
+  double start_of(std::string_view name) const { return phase(name).start; }
+  // The phase time t falls in: the first whose end lies beyond t, the last from its end on.
+  const Phase& phase_at(double t) const;
+  // Throws std::logic_error when the phases are not as above (a scene's bug).
+  void check() const;
 };
 
 // A kind of contact the scene can form, for the checks of every pair (t_c/dt, damping).
@@ -64,11 +87,18 @@ namespace scene_detail {
 // Portable uniform in [0, 1): std::uniform_real_distribution is not specified bit for bit.
 double uniform(std::uint64_t bits);
 void set_mass(World& w, std::size_t i, double mass);
-// The rings at time t: the outer ring moves in at compression_rate until compression_end
-// (when that is > 0), both rotate at their omega from shear_start on.
-void move_rings(World& w, const Schedule& s, double t);
-// Rings, bumps and the per-disk constants every scene needs once the disks exist.
-void finish_world(World& w, const Schedule& s);
+// Sets each ring's omega and angle at time t: turning at walls.*.omega from shear_start on
+// (from t = 0 with protocol.rotate_in_preparation), at rest (angle 0) before.
+void turn_rings(World& w, double shear_start, double t);
+// Moves the bumps of a ring that moves at t or moved before (`was_moving_*`), and of both at t = 0.
+void place_moving_bumps(World& w, bool was_moving_inner, bool was_moving_outer, double t);
+bool ring_moving(const Ring& r);
+// The outer ring at walls.outer.radius, radially at rest, both turning as turn_rings says;
+// their bumps follow.
+void rotate_rings(World& w, double shear_start, double t);
+// Rings (the outer at outer_radius at t = 0), bumps and the per-disk constants every scene
+// needs once the disks exist; places the rings at t = 0.
+void finish_world(World& w, const Schedule& s, double outer_radius);
 // Every species pair and species-wall (reported in derived.pairs), and species-bump when
 // `bumps` (the wall's reduced mass; checked, not reported). With `present`, a pair sets dt
 // when its species have the disks for it (count > 0; two of them for a pair of one species).

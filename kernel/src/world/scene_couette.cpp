@@ -109,12 +109,35 @@ Fill fill_of(const Config& c, std::size_t n, bool keep_sites) {
 
 Schedule schedule_of(const Config& c, double fill_radius) {
   Schedule s;
-  s.fill_radius = fill_radius;
-  s.compression_end = (fill_radius - c.outer.radius) / c.compression_rate + (c.compression_steps - 1) * c.compression_pause;
-  s.shear_start = s.compression_end + c.relax_time;
-  s.end = s.shear_start + c.shear_time;
+  const double compression_end =
+      (fill_radius - c.outer.radius) / c.compression_rate + (c.compression_steps - 1) * c.compression_pause;
+  const double shear_start = compression_end + c.relax_time;
+  s.end = shear_start + c.shear_time;
+  s.phases = {{CouetteScene::kCompression, 0.0, compression_end},
+              {CouetteScene::kRelaxation, compression_end, shear_start},
+              {kShear, shear_start, s.end}};
   s.extent = fill_radius + 4 * c.lattice_spacing;
   return s;
+}
+
+// The outer ring at time t of the compression: from its radius at t = 0 in at
+// protocol.compression_rate, in protocol.compression_steps strokes of equal length, each
+// followed by a rest of protocol.compression_pause but the last.
+void compress_outer_ring(World& w, double t) {
+  const Config& c = w.cfg;
+  Ring& out = w.outer;
+  const double from = out.start_radius;
+  if (c.compression_steps == 1) {
+    out.radius = from - c.compression_rate * t;
+    out.radial_speed = -c.compression_rate;
+  } else {
+    const double stroke = (from - c.outer.radius) / (c.compression_rate * c.compression_steps);
+    const double cycle = stroke + c.compression_pause;
+    const double k = std::min(std::floor(t / cycle), static_cast<double>(c.compression_steps - 1));
+    const double in_stroke = std::min(t - k * cycle, stroke);
+    out.radius = from - c.compression_rate * (k * stroke + in_stroke);
+    out.radial_speed = t - k * cycle < stroke ? -c.compression_rate : 0.0;
+  }
 }
 
 std::size_t disk_count(const Config& c) {
@@ -230,12 +253,27 @@ Schedule CouetteScene::build(World& w) const {
     set_mass(w, i, mass_of(c, sp, w.d.radius[i]));
   }
   s = schedule_of(c, rfill);
-  finish_world(w, s);
+  finish_world(w, s, rfill);
   return s;
 }
 
-Schedule CouetteScene::schedule(const Config& c) const { return schedule_of(c, fill_of(c, disk_count(c), false).radius); }
+Schedule CouetteScene::schedule(const Config& c) const { return schedule_of(c, fill_radius(c)); }
 
-void CouetteScene::set_boundaries(World& w, const Schedule& s, double t) const { move_rings(w, s, t); }
+// Compression: the outer ring moves in, both rest (or turn, with protocol.rotate_in_preparation,
+// as from the start of shear); then the outer ring stays at walls.outer.radius and both turn
+// from the start of shear.
+void CouetteScene::set_boundaries(World& w, const Schedule& s, double t) const {
+  const double shear_start = s.start_of(kShear);
+  if (t >= s.phase(kCompression).end) {
+    rotate_rings(w, shear_start, t);
+    return;
+  }
+  const bool was_moving_in = ring_moving(w.inner), was_moving_out = ring_moving(w.outer);
+  compress_outer_ring(w, t);
+  turn_rings(w, shear_start, t);
+  place_moving_bumps(w, was_moving_in, was_moving_out, t);
+}
+
+double CouetteScene::fill_radius(const Config& c) const { return fill_of(c, disk_count(c), false).radius; }
 
 }  // namespace shearcell

@@ -85,24 +85,24 @@ Schedule ParticlesScene::build(World& w) const {
     set_mass(w, i, p.mass);
   }
   const Schedule s = schedule(c);
-  finish_world(w, s);
+  finish_world(w, s, c.outer.radius);
   return s;
 }
 
-// No preparation: the run is its shear phase. With rings, the region inside the outer one;
-// without, the disks' start with a metre to spare (a disk that leaves it still has a cell,
-// clamped at the edge).
+// No preparation: the run is one phase, "shear" (protocol.shear_time long; snapshot times count
+// from its start, t = 0, and rings, when present, turn from it). With rings, the region inside
+// the outer one; without, the disks' start with a metre to spare (a disk that leaves it still
+// has a cell, clamped at the edge).
 Schedule ParticlesScene::schedule(const Config& c) const {
   Schedule s;
-  s.fill_radius = c.outer.radius;
-  s.compression_end = s.shear_start = 0;
   s.end = c.shear_time;
-  s.extent = s.fill_radius + 4 * c.lattice_spacing;
+  s.phases = {{kShear, 0.0, s.end}};
+  s.extent = c.outer.radius + 4 * c.lattice_spacing;
   if (!c.walls_enabled)
     for (const ParticleSpec& p : c.particles) s.extent = std::max(s.extent, std::max(std::abs(p.x), std::abs(p.y)) + 1.0);
   return s;
 }
 
-void ParticlesScene::set_boundaries(World& w, const Schedule& s, double t) const { move_rings(w, s, t); }
+void ParticlesScene::set_boundaries(World& w, const Schedule& s, double t) const { rotate_rings(w, s.start_of(kShear), t); }
 
 }  // namespace shearcell

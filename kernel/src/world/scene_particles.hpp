@@ -1,5 +1,6 @@
 // Disks listed explicitly (key particles), for verification cases such as a two-disk
-// collision; the rings only with walls.enabled, rotating from t = 0, without compression.
+// collision; the rings only with walls.enabled, rotating from t = 0, without compression. Its
+// schedule is one phase, "shear", from t = 0 to protocol.shear_time.
 #pragma once
 #include "world/scene.hpp"
 
