@@ -37,11 +37,28 @@ def _series(group, name, step, time, value, unit):
     return g
 
 
+def couette_phases(shear_start, shear_end):
+    """(name, start, end) of the couette scene's phases: compression, a relaxation of 1 s, shear."""
+    c1 = max(shear_start - 1.0, 0.0)
+    return [("compression", 0.0, c1), ("relaxation", c1, shear_start), (contract.SHEAR, shear_start, shear_end)]
+
+
+def write_phases(f, phases):
+    """/scene/phases as the kernel writes it: @names in order, a group per phase with start, end, unit."""
+    ph = f.create_group(contract.PHASES)
+    ph.attrs[contract.PHASE_NAMES] = [name for name, _, _ in phases]
+    for name, start, end in phases:
+        g = ph.create_group(name)
+        g.attrs[contract.PHASE_START], g.attrs[contract.PHASE_END] = float(start), float(end)
+        g.attrs["unit"] = "s"
+
+
 def write_run(path, time, position, velocity, omega, radius, species, config,
-              contacts=None, shear_start=5.0, scene=None, partner_kinds=contract.PARTNER_KINDS):
+              contacts=None, shear_start=5.0, scene=None, partner_kinds=contract.PARTNER_KINDS, phases=None):
     """Write a sealed run file. time [T] is after the start of shear; contacts is a list of T
     dicts with keys i, kind (index into partner_kinds), j, normal, fn, ft (or None for no
-    /contacts group)."""
+    /contacts group); phases: (name, start, end) of each phase in order (default: the couette
+    scene's for shear_start > 0, else one phase shear from 0), ending at the last snapshot."""
     time = np.asarray(time, float)
     abs_time = time + shear_start
     step = np.round(abs_time / 4e-5).astype(np.int64)
@@ -93,9 +110,10 @@ def write_run(path, time, position, velocity, omega, radius, species, config,
         p1 = position[0] if scene is None else scene[1]
         sc["initial_position"] = np.asarray(p0, float) * 1.2
         sc["compressed_position"] = np.asarray(p1, float)
-        ph = f.create_group(contract.PHASES)
-        ph.attrs["compression_start"], ph.attrs["compression_end"] = 0.0, shear_start - 1.0
-        ph.attrs[contract.SHEAR_START] = shear_start
+        if phases is None:
+            end = float(abs_time[-1]) if abs_time.size else shear_start
+            phases = couette_phases(shear_start, end) if shear_start > 0 else [(contract.SHEAR, 0.0, end)]
+        write_phases(f, phases)
         p = f.create_group(contract.PARAMETERS)
         p.attrs["config"] = json.dumps(config)
         p.attrs["derived"] = json.dumps({"t_c": {"0-0": 2.45e-3}, "e_n": {"0-0": 0.28}})

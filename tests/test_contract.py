@@ -142,6 +142,74 @@ def test_kernel_verify_agrees_with_the_python_check(tmp_path):
     assert subprocess.run([str(kernel), "verify", str(path)], capture_output=True).returncode == 4
 
 
+def phased_run(path, phases, shear_start):
+    """small_run's two snapshots (0 and 0.1 s after shear_start) with the given phase list."""
+    pos = np.array([[[0.12, 0.0], [0.13, 0.0]]] * 2)
+    write_run(path, [0.0, 0.1], pos, np.zeros_like(pos), np.zeros((2, 2)), np.full(2, 3.71e-3), [0, 0], base_config(),
+              shear_start=shear_start, phases=phases)
+    return path
+
+
+def test_shear_starts_at_the_phase_named_shear(tmp_path):
+    """The start of shear is the phase named contract.SHEAR, wherever it stands in the list,
+    and the times count from it; the phases come back in the file's order."""
+    phases = [("fill", 0.0, 2.0), ("stirring", 2.0, 3.5), (contract.SHEAR, 3.5, 3.6), ("rest", 3.6, 4.0)]
+    run = contract.read_run(phased_run(tmp_path / "a.h5", phases, shear_start=3.5))
+    assert run.shear_start == 3.5
+    assert np.allclose(run.time, [0.0, 0.1])
+    assert [(p.name, p.start, p.end) for p in run.phases] == phases
+    assert run.phase("stirring") == contract.Phase("stirring", 2.0, 3.5)
+    # the couette scene's list, as synthetic files and the kernel write it
+    run = contract.read_run(phased_run(tmp_path / "b.h5", None, shear_start=5.0))
+    assert [p.name for p in run.phases] == ["compression", "relaxation", "shear"]
+    assert run.shear_start == run.phase("shear").start == run.phase("relaxation").end == 5.0
+
+
+def test_a_file_without_a_shear_phase_is_refused(tmp_path):
+    path = phased_run(tmp_path / "a.h5", [("compression", 0.0, 4.0), ("relaxation", 4.0, 5.0),
+                                          ("stirring", 5.0, 6.0)], shear_start=5.0)
+    with pytest.raises(ContractError, match=r"no phase 'shear' \(its phases: \['compression', 'relaxation', 'stirring'\]\)"):
+        contract.read_run(path)
+    with h5py.File(path, "a") as f:      # a name listed without its group
+        f[contract.PHASES].attrs[contract.PHASE_NAMES] = ["compression", "relaxation", "shear"]
+    with pytest.raises(ContractError, match="/scene/phases/shear is missing"):
+        contract.read_run(path, verify=False)
+    with h5py.File(path, "a") as f:
+        del f[contract.PHASES]
+    with pytest.raises(ContractError, match="no /scene/phases"):
+        contract.read_run(path, verify=False)
+
+
+def test_attribute_only_phases_read_as_the_couette_three(tmp_path):
+    """A /scene/phases with the attributes compression_start, compression_end, relaxation_end
+    (and no names): shear starts at relaxation_end and lasts protocol.shear_time."""
+    path = phased_run(tmp_path / "a.h5", None, shear_start=5.0)
+    with h5py.File(path, "a") as f:
+        del f[contract.PHASES]
+        g = f.create_group(contract.PHASES)
+        g.attrs["compression_start"], g.attrs["compression_end"] = 0.0, 3.0
+        g.attrs["relaxation_end"] = g.attrs["shear_start"] = 5.0
+        f[contract.PARAMETERS].attrs["config"] = '{"protocol": {"shear_time": 2.0}, ' + \
+            f[contract.PARAMETERS].attrs["config"][1:]
+    run = contract.read_run(path, verify=False)
+    assert run.shear_start == 5.0 and np.allclose(run.time, [0.0, 0.1])
+    assert [(p.name, p.start, p.end) for p in run.phases] == [("compression", 0.0, 3.0), ("relaxation", 3.0, 5.0),
+                                                              ("shear", 5.0, 7.0)]
+
+
+@pytest.mark.skipif(not (ROOT / "build/bin/shearcell").exists(), reason="kernel not built")
+def test_kernel_run_file_phases_read_by_name(tmp_path):
+    """A run file the kernel writes (examples/two_disks.json, the particles scene): one phase,
+    shear, from 0 to protocol.shear_time; the times of the snapshots count from it."""
+    out = tmp_path / "two.h5"
+    subprocess.run([str(ROOT / "build/bin/shearcell"), "run", str(ROOT / "examples/two_disks.json"), "-o", str(out),
+                    "--quiet"], check=True, capture_output=True)
+    run = contract.read_run(out)
+    assert [(p.name, p.start) for p in run.phases] == [("shear", 0.0)]
+    assert run.phases[0].end == pytest.approx(run.config["protocol"]["shear_time"])
+    assert run.shear_start == 0.0 and run.time[0] == 0.0
+
+
 def study(dim, values, name="friction"):
     ds = xr.Dataset({"vt_mean": ((dim, "r"), np.ones((len(values), 3)))},
                     coords={dim: values, "r": [0.0, 1.0, 2.0]})

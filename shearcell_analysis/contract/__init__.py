@@ -21,19 +21,19 @@ from .errors import ChecksumError, ContractError
 from .frames import RunFrames, Snapshot
 from .geometry import Geometry
 from .names import (ANGULAR_VELOCITY, CONTACT_FIELDS, CONTACTS, DISKS, MASS, OBSERVABLES, PARAMETERS, PARTNER_KINDS,
-                    PARTNER_KINDS_ATTR, PHASES, POSITION, RADIUS, SCENE_POSITIONS, SHEAR_START, SPECIES, TIME_SERIES,
-                    VELOCITY, WALLS, partner_kinds)
+                    PARTNER_KINDS_ATTR, PHASE_END, PHASE_NAMES, PHASE_START, PHASES, POSITION, RADIUS,
+                    SCENE_POSITIONS, SHEAR, SPECIES, TIME_SERIES, VELOCITY, WALLS, partner_kinds)
 from .netcdf import (COMPRESS_FROM, COMPRESSION, ENGINE, PARAMETER_DIM_ATTR, config_of, geometry_of, history_line,
                      open_dataset, parameter_dim, run_configs, tail_decay_rate, walls_of, write_dataset)
-from .runfile import Contacts, Run, read_parameters, read_run, read_velocities
+from .runfile import Contacts, Phase, Run, read_parameters, read_run, read_velocities
 
 __all__ = [
     "CHECKSUM_HEADER", "HDF5_SIGNATURE", "USERBLOCK", "checksum_problem", "seal_result", "verify_result",
     "ChecksumError", "ContractError", "RunFrames", "Snapshot", "Geometry",
     "ANGULAR_VELOCITY", "CONTACT_FIELDS", "CONTACTS", "DISKS", "MASS", "OBSERVABLES", "PARAMETERS", "PARTNER_KINDS",
-    "PARTNER_KINDS_ATTR", "PHASES", "POSITION", "RADIUS", "SCENE_POSITIONS", "SHEAR_START", "SPECIES", "TIME_SERIES",
-    "VELOCITY", "WALLS", "partner_kinds",
+    "PARTNER_KINDS_ATTR", "PHASE_END", "PHASE_NAMES", "PHASE_START", "PHASES", "POSITION", "RADIUS",
+    "SCENE_POSITIONS", "SHEAR", "SPECIES", "TIME_SERIES", "VELOCITY", "WALLS", "partner_kinds",
     "COMPRESS_FROM", "COMPRESSION", "ENGINE", "PARAMETER_DIM_ATTR", "config_of", "geometry_of", "history_line",
     "open_dataset", "parameter_dim", "run_configs", "tail_decay_rate", "walls_of", "write_dataset",
-    "Contacts", "Run", "read_parameters", "read_run", "read_velocities",
+    "Contacts", "Phase", "Run", "read_parameters", "read_run", "read_velocities",
 ]

@@ -11,8 +11,12 @@ CONTACTS = "contacts"
 CONTACT_FIELDS = ("step", "time", "offset", "i", "partner_kind", "j", "normal", "fn", "ft")
 WALLS = ("inner", "outer")
 SCENE_POSITIONS = ("initial_position", "compressed_position")
-PHASES = "scene/phases"
-SHEAR_START = "relaxation_end"          # attribute of PHASES: the start of shear (s)
+PHASES = "scene/phases"                 # the scene's phases: attr PHASE_NAMES, a group per phase
+PHASE_NAMES = "names"                   # attribute of PHASES: the phase names, in time order
+PHASE_START, PHASE_END = "start", "end"  # attributes of PHASES/<name> (s, simulated time; attr unit)
+SHEAR = "shear"                         # the phase whose start the analysis measures times from
+# Files whose PHASES holds attributes only (no PHASE_NAMES): the start of shear is this one.
+ATTR_ONLY_SHEAR_START = "relaxation_end"
 PARAMETERS = "parameters"               # attrs: config (resolved, JSON), derived (JSON)
 
 # docs/data-format.md section 1: /contacts@partner_kinds, index = the int8 value of partner_kind.

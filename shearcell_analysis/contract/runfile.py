@@ -11,9 +11,9 @@ import numpy as np
 from .checksum import verify_result
 from .errors import ContractError
 from .geometry import Geometry
-from .names import (ANGULAR_VELOCITY, CONTACT_FIELDS, CONTACTS, DISKS, OBSERVABLES, PARAMETERS, PARTNER_KINDS,
-                    PARTNER_KINDS_ATTR, PHASES, POSITION, RADIUS, SCENE_POSITIONS, SHEAR_START, SPECIES, TIME_SERIES,
-                    VELOCITY, WALLS, partner_kinds)
+from .names import (ANGULAR_VELOCITY, ATTR_ONLY_SHEAR_START, CONTACT_FIELDS, CONTACTS, DISKS, OBSERVABLES, PARAMETERS,
+                    PARTNER_KINDS, PARTNER_KINDS_ATTR, PHASE_END, PHASE_NAMES, PHASE_START, PHASES, POSITION, RADIUS,
+                    SCENE_POSITIONS, SHEAR, SPECIES, TIME_SERIES, VELOCITY, WALLS, partner_kinds)
 
 
 def _attr_text(value):
@@ -65,6 +65,49 @@ class Contacts:
         return np.zeros(kind.shape, bool) if code is None else kind == code
 
 
+@dataclass(frozen=True)
+class Phase:
+    """One phase of the scene's schedule (/scene/phases/<name>): simulated times in s."""
+    name: str
+    start: float
+    end: float
+
+
+def _read_phases(f, path, config):
+    """The phases of /scene/phases in time order. A file whose /scene/phases holds attributes
+    only (compression_start, compression_end, relaxation_end: the couette scene's) gives
+    compression, relaxation and shear, the shear ending protocol.shear_time after its start."""
+    if PHASES not in f:
+        raise ContractError(f"{path}: no /{PHASES} (docs/data-format.md section 1)")
+    g = f[PHASES]
+    if PHASE_NAMES not in g.attrs:
+        a = _attrs(g)
+        if ATTR_ONLY_SHEAR_START not in a:
+            raise ContractError(f"{path}: /{PHASES} has neither @{PHASE_NAMES} nor @{ATTR_ONLY_SHEAR_START}")
+        c0, c1, s0 = (float(a.get("compression_start", 0.0)), float(a.get("compression_end", a[ATTR_ONLY_SHEAR_START])),
+                      float(a[ATTR_ONLY_SHEAR_START]))
+        s1 = s0 + float(config.get("protocol", {}).get("shear_time", float("nan")))
+        return (Phase("compression", c0, c1), Phase("relaxation", c1, s0), Phase(SHEAR, s0, s1))
+    phases = []
+    for raw in np.atleast_1d(g.attrs[PHASE_NAMES]):
+        name = raw.decode() if isinstance(raw, bytes) else str(raw)
+        if name not in g:
+            raise ContractError(f"{path}: /{PHASES}@{PHASE_NAMES} names {name!r}, but /{PHASES}/{name} is missing")
+        a = _attrs(g[name])
+        for key in (PHASE_START, PHASE_END):
+            if key not in a:
+                raise ContractError(f"{path}: /{PHASES}/{name} has no @{key}")
+        phases.append(Phase(name, float(a[PHASE_START]), float(a[PHASE_END])))
+    return tuple(phases)
+
+
+def _phase(phases, name, path):
+    for p in phases:
+        if p.name == name:
+            return p
+    raise ContractError(f"{path}: /{PHASES} has no phase {name!r} (its phases: {[p.name for p in phases]})")
+
+
 @dataclass
 class Run:
     time: np.ndarray            # [T] s after the start of shear
@@ -79,9 +122,14 @@ class Run:
     shear_start: float
     creator_version: str = "unknown"
     contacts: Contacts = None
-    scene: dict = field(default_factory=dict)       # initial/compressed positions [N, 2], phases
+    phases: tuple = ()                              # the scene's Phase list, in time order
+    scene: dict = field(default_factory=dict)       # initial/compressed positions [N, 2]
     observables: dict = field(default_factory=dict)  # name -> (time [S], value [S], unit)
     path: str = ""
+
+    def phase(self, name):
+        """The Phase named `name` (ContractError naming the file's phases when there is none)."""
+        return _phase(self.phases, name, self.path)
 
     @property
     def geometry(self):
@@ -139,12 +187,12 @@ def _read_run(f, path, lazy=False):
     for name in TIME_SERIES:
         for part in ("step", "time", "value"):
             _need(f, f"{DISKS}/{name}/{part}", path)
-    phases = _attrs(f[PHASES]) if PHASES in f else {}
-    shear_start = float(phases.get(SHEAR_START, 0.0))
     params = _need(f, PARAMETERS, path).attrs
     if "config" not in params:
         raise ContractError(f"{path}: no /{PARAMETERS}@config")
     config = json.loads(_attr_text(params["config"]))
+    phases = _read_phases(f, path, config)
+    shear_start = _phase(phases, SHEAR, path).start
     derived = json.loads(_attr_text(params["derived"])) if "derived" in params else {}
     walls = {}
     for name in WALLS:
@@ -160,7 +208,7 @@ def _read_run(f, path, lazy=False):
         omega=load(disks[f"{ANGULAR_VELOCITY}/value"]),
         radius=_need(f, f"{DISKS}/{RADIUS}", path)[()],
         species=_need(f, f"{DISKS}/{SPECIES}", path)[()],
-        config=config, derived=derived, walls=walls, shear_start=shear_start,
+        config=config, derived=derived, walls=walls, shear_start=shear_start, phases=phases,
         creator_version=str(creator.get("version", "unknown")), path=path,
     )
     T, N = run.time.size, run.radius.size
@@ -188,7 +236,6 @@ def _read_run(f, path, lazy=False):
     for key in SCENE_POSITIONS:
         if f"scene/{key}" in f:
             run.scene[key] = f[f"scene/{key}"][()]
-    run.scene["phases"] = phases
     if OBSERVABLES in f:
         for name, g in f[OBSERVABLES].items():
             unit = _attrs(g).get("unit", _attrs(g["value"]).get("unit", "1"))
