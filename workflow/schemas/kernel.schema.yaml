@@ -87,23 +87,23 @@ properties:
     default: {}
     properties:
       lattice_spacing: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "lattice spacing a, at least the largest diameter", x-unit: "m", default: null, x-default: "the largest species diameter"}
-      initial_speed: {type: "number", minimum: 0.0, description: "each disk starts at this speed in a random direction", x-unit: "m s-1", default: 0.01}
-      phi: {type: ["number", "null"], exclusiveMinimum: 0.0, exclusiveMaximum: 0.91, description: "target packing fraction: scales the species counts (ratio kept); resolved as counts, phi null", default: null, x-absent: "the species counts apply"}
-      phi_definition: {enum: ["paper", "geometric"], description: "how fill.phi is read (docs/config.md, packing fraction)", default: "paper"}
+      initial_speed: {type: "number", minimum: 0.0, description: "each disk starts at this speed in a random direction", x-unit: "m s-1", default: 0.01, x-scene: "couette"}
+      phi: {type: ["number", "null"], exclusiveMinimum: 0.0, exclusiveMaximum: 0.91, description: "target packing fraction: scales the species counts (ratio kept); resolved as counts, phi null", default: null, x-absent: "the species counts apply", x-scene: "couette"}
+      phi_definition: {enum: ["paper", "geometric"], description: "how fill.phi is read (docs/config.md, packing fraction)", default: "paper", x-scene: "couette"}
   protocol:
     type: "object"
     additionalProperties: false
-    description: "compression, relaxation, shear"
+    description: "the phases of the run (couette: compression, relaxation, shear; particles: shear)"
     default: {}
     properties:
-      compression_rate: {type: "number", exclusiveMinimum: 0.0, description: "speed at which the outer ring moves in to walls.outer.radius (couette)", x-unit: "m s-1", default: 0.01}
-      relax_time: {type: "number", minimum: 0.0, description: "rings at rest after compression (couette)", x-unit: "s", default: 2.0}
+      compression_rate: {type: "number", exclusiveMinimum: 0.0, description: "speed at which the outer ring moves in to walls.outer.radius (the phase compression)", x-unit: "m s-1", default: 0.01, x-scene: "couette"}
+      relax_time: {type: "number", minimum: 0.0, description: "rings at rest after compression (the phase relaxation)", x-unit: "s", default: 2.0, x-scene: "couette"}
       compression_steps: {type: "integer", minimum: 1, maximum: 1000, description: "the outer ring moves in by this many equal strokes, resting protocol.compression_pause after each but the last (a stepped compression: compress, relax, compress)", default: 1, x-scene: "couette"}
       compression_pause: {type: "number", minimum: 0.0, maximum: 1000000.0, description: "rest between two strokes of a stepped compression", x-unit: "s", default: 0.0, x-scene: "couette"}
       rotate_in_preparation: {type: "boolean", description: "the rings turn at their omega during compression and relaxation as well (the wheel already turning while the packing forms); their angle is omega (t - shear start) throughout", default: false, x-scene: "couette"}
       preparation_tangential_law: {enum: ["same", "none", "regularized", "coulomb", "spring"], description: "the tangential force before the shear starts (compression and relaxation), e.g. static friction (spring, k_t = contact.alpha k_n) while the packing forms and contact.tangential_law after", default: "same", x-scene: "couette"}
       shear_revolutions: {type: "number", exclusiveMinimum: 0.0, description: "length of the shear phase in revolutions of the faster ring", default: 2.0, x-exclusive-with: "protocol.shear_time", x-resolved: "omitted: protocol.shear_time carries the resolved value"}
-      shear_time: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "length of the shear phase (particles: of the run)", x-unit: "s", default: null, x-absent: "shear_revolutions / (|omega| / 2 pi) of the faster ring", x-exclusive-with: "protocol.shear_revolutions"}
+      shear_time: {type: ["number", "null"], exclusiveMinimum: 0.0, description: "length of the phase shear (particles: the run's one phase)", x-unit: "s", default: null, x-absent: "shear_revolutions / (|omega| / 2 pi) of the faster ring", x-exclusive-with: "protocol.shear_revolutions"}
   numerics:
     type: "object"
     additionalProperties: false

@@ -193,22 +193,22 @@ std::vector<Key> make_table() {
                      return d;
                    })
           .doc("lattice spacing a, at least the largest diameter"),
-      number("fill.initial_speed", FIELD(c.initial_speed)).unit("m s-1").def(0.01).ge(0)
+      number("fill.initial_speed", FIELD(c.initial_speed)).unit("m s-1").def(0.01).ge(0).scene("couette")
           .doc("each disk starts at this speed in a random direction"),
-      number("fill.phi", FIELD(c.phi)).gt(0).lt(0.91)
+      number("fill.phi", FIELD(c.phi)).gt(0).lt(0.91).scene("couette")
           .absent("the species counts apply").null_in_resolved()
           .doc("target packing fraction: scales the species counts (ratio kept); resolved as counts, phi null"),
       choice("fill.phi_definition",
              {{"paper", "phi is the paper's number, proportional to the disk count: geometric phi = 0.9911 phi"},
               {"geometric", "phi is the disk area over the annulus area"}},
              FIELD(c.phi_definition))
-          .def("paper").doc("how fill.phi is read (docs/config.md, packing fraction)"),
+          .def("paper").scene("couette").doc("how fill.phi is read (docs/config.md, packing fraction)"),
 
-      object("protocol", "compression, relaxation, shear"),
-      number("protocol.compression_rate", FIELD(c.compression_rate)).unit("m s-1").def(0.01).gt(0)
-          .doc("speed at which the outer ring moves in to walls.outer.radius (couette)"),
-      number("protocol.relax_time", FIELD(c.relax_time)).unit("s").def(2.0).ge(0)
-          .doc("rings at rest after compression (couette)"),
+      object("protocol", "the phases of the run (couette: compression, relaxation, shear; particles: shear)"),
+      number("protocol.compression_rate", FIELD(c.compression_rate)).unit("m s-1").def(0.01).gt(0).scene("couette")
+          .doc("speed at which the outer ring moves in to walls.outer.radius (the phase compression)"),
+      number("protocol.relax_time", FIELD(c.relax_time)).unit("s").def(2.0).ge(0).scene("couette")
+          .doc("rings at rest after compression (the phase relaxation)"),
       integer("protocol.compression_steps", FIELD(c.compression_steps)).def(1).ge(1).le(1000).scene("couette")
           .doc("the outer ring moves in by this many equal strokes, resting protocol.compression_pause after each "
                "but the last (a stepped compression: compress, relax, compress)"),
@@ -225,7 +225,7 @@ std::vector<Key> make_table() {
           .doc("length of the shear phase in revolutions of the faster ring"),
       number("protocol.shear_time", FIELD(c.shear_time)).unit("s").gt(0)
           .absent("shear_revolutions / (|omega| / 2 pi) of the faster ring").exclusive("protocol.shear_revolutions")
-          .doc("length of the shear phase (particles: of the run)"),
+          .doc("length of the phase shear (particles: the run's one phase)"),
 
       object("numerics", "time step, integrator, neighbour lists"),
       preset_key(),
