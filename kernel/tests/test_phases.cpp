@@ -209,3 +209,63 @@ TEST(Phases, RunFileHoldsThePhases) {
   EXPECT_EQ(one[0].end, 0.02);
   fs::remove(two);
 }
+
+// The progress line names the phase of its time, from the schedule's list, in order.
+TEST(Phases, ProgressLineNamesThePhase) {
+  const fs::path out = fs::temp_directory_path() / "shearcell_phases_progress.h5";
+  fs::remove(out);
+  nlohmann::json cfg = cell({{"relax_time", 0.2}});
+  cfg["output"]["progress_interval"] = 1e-9;  // a line after every batch of steps
+  Simulation sim(parse_config(cfg));
+  RunOptions o = straight_run(out.string());
+  o.progress = true;
+  ::testing::internal::CaptureStderr();
+  const int rc = sim.run(o);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  fs::remove(out);
+  ASSERT_EQ(rc, kOk);
+  const std::size_t c = err.find("s (compression)"), r = err.find("s (relaxation)"), s = err.find("s (shear)");
+  ASSERT_NE(c, std::string::npos) << err.substr(0, 2000);
+  ASSERT_NE(r, std::string::npos) << err.substr(0, 2000);
+  ASSERT_NE(s, std::string::npos) << err.substr(0, 2000);
+  EXPECT_LT(c, r);
+  EXPECT_LT(r, s);
+  EXPECT_EQ(err.find("s (compression)", r), std::string::npos) << "compression after relaxation";
+}
+
+// `shearcell export` reads the start of shear of a file whose /scene/phases has attributes
+// only (@shear_start), and names what is missing when it has neither.
+TEST(Phases, ExportReadsAttributeOnlyPhases) {
+  const fs::path out = fs::temp_directory_path() / "shearcell_phases_attrs.h5";
+  fs::remove(out);
+  Simulation sim(parse_config(cell()));
+  ASSERT_EQ(sim.run(straight_run(out.string())), kOk);
+  const double shear_start = sim.schedule().start_of(kShear);
+  {
+    const hid_t f = H5Fopen(out.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Ldelete(f, "/scene/phases", H5P_DEFAULT), 0);
+    const hid_t g = H5Gcreate2(f, "/scene/phases", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(g, "shear_start", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, H5T_NATIVE_DOUBLE, &shear_start);
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Gclose(g);
+    H5Fclose(f);
+  }
+  EXPECT_EQ(read_h5md_frame(out.string(), 0).shear_start, shear_start);
+  {
+    const hid_t f = H5Fopen(out.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    H5Adelete_by_name(f, "/scene/phases", "shear_start", H5P_DEFAULT);
+    H5Fclose(f);
+  }
+  try {
+    (void)read_h5md_frame(out.string(), 0);
+    ADD_FAILURE() << "a file without the start of shear is read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/scene/phases@shear_start missing"), std::string::npos) << e.what();
+  }
+  fs::remove(out);
+}
