@@ -3,6 +3,7 @@
 // config, and integer ranges are checked before any narrowing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -276,6 +277,28 @@ TEST(Keys, SceneKeysAreRefusedElsewhere) {
   EXPECT_EQ(m.rfind("particles: only allowed with scene \"particles\"", 0), 0u) << m;
   const std::string n = error_of({{"scene", "particles"}, {"protocol", {{"shear_time", 1.0}}}});
   EXPECT_EQ(n.rfind("particles: missing value", 0), 0u) << n;
+}
+
+// The keys only the couette scene reads (its fill and its phases before shear) are refused in a
+// particles config, and absent from its resolved config.
+TEST(Keys, CouetteKeysAreRefusedInAParticlesScene) {
+  const json particles = {{"scene", "particles"},
+                          {"particles", {{{"position", {0, 0}}, {"radius", 0.004}}}},
+                          {"protocol", {{"shear_time", 1.0}}},
+                          {"output", {{"snapshots", {{"count", 0}}}}}};
+  const json resolved = parse_config(particles).resolved;
+  for (const char* key : {"fill.initial_speed", "fill.phi", "fill.phi_definition", "protocol.compression_rate",
+                          "protocol.relax_time", "protocol.compression_steps", "protocol.compression_pause",
+                          "protocol.rotate_in_preparation", "protocol.preparation_tangential_law"}) {
+    const Key& k = config_key(key);
+    EXPECT_EQ(k.scene, "couette") << key;
+    const json value = k.value.is_null() ? (k.type == KeyType::Choice ? json(k.choices[0].name) : json(0.5)) : k.value;
+    const std::string m = error_of(with(key, value, particles));
+    EXPECT_EQ(m.rfind(std::string(key) + ": only allowed with scene \"couette\"", 0), 0u) << m;
+    std::string pointer = "/" + k.path;
+    std::replace(pointer.begin(), pointer.end(), '.', '/');
+    EXPECT_FALSE(resolved.contains(json::json_pointer(pointer))) << key;
+  }
 }
 
 TEST(Keys, UnknownKeysAreNamedFirst) {
