@@ -193,8 +193,8 @@ H5mdFrame read_h5md_frame(const std::string& path, long frame) {
   }
   f.box_edge = r.read<double>(D + "/box/edges", H5T_NATIVE_DOUBLE)[0];
   f.config = r.attr_string("/parameters", "config");
-  // The start of the phase named "shear"; a file of the layout before phase groups has it as
-  // /scene/phases@shear_start.
+  // The start of the phase named "shear" (/scene/phases/shear@start); a file whose
+  // /scene/phases holds attributes only has it as /scene/phases@shear_start.
   const std::string shear = std::string("/scene/phases/") + kShear;
   f.shear_start = r.exists(shear) || !r.exists("/scene/phases") ? r.attr_double(shear, "start")
                                                                  : r.attr_double("/scene/phases", "shear_start");
