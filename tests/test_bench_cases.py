@@ -89,3 +89,21 @@ def test_state_from_a_run(tmp_path):
     rows = table(r.stdout)
     assert set(rows) == {"sheared", "lammps-model"}
     assert rows["sheared"]["contacts"] > 2.0
+
+
+def test_versus_reads_the_bench_table_and_takes_each_binarys_minimum():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("versus", ROOT / "bench" / "versus.py")
+    versus = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(versus)
+    out = ("bench: disks 2911\ncase                   ns_min   ns_max    ratio  contacts  what\n"
+           "sheared                 44.58    45.96    1.000      2.71  the reference\n"
+           "springs                 36.97    42.71    0.829      2.03  tangential springs\n")
+    assert versus.table(out) == {"sheared": 44.58, "springs": 36.97}
+    one = "case sheared\ndisks 2911\nsteps 200\ncontacts_per_disk 2.78\ntable_rebuilds 1\nns_per_particle_step 41.01\n"
+    assert versus.table(one) == {"sheared": 41.01}
+    with pytest.raises(ValueError):
+        versus.table("no table here\n")
+    r = versus.compare([{"sheared": 10.0}, {"sheared": 9.0}], [{"sheared": 9.9}, {"sheared": 12.0}])
+    assert r["sheared"]["a_ns"] == 9.0 and r["sheared"]["b_ns"] == 9.9
+    assert abs(r["sheared"]["ratio"] - 1.1) < 1e-12

@@ -138,8 +138,14 @@ def test_kernel_preset_resolves_as_the_workflow_expands_it(tmp_path, name):
 
 
 def test_workflow_presets_are_the_kernels_table():
-    # the workflow reads them from the generated kernel schema; the kernel's header is the source
-    header = (ROOT / "kernel" / "src" / "numerics" / "presets.hpp").read_text()
-    for name, keys in PRESETS.items():
-        assert f'{{"{name}", ' in header
-        assert f'"{keys["numerics.integrator"]}", {keys["numerics.tc_over_dt"]}}}' in header, name
+    # the workflow reads them from the generated kernel schema; the kernel binary, built from
+    # numerics/presets.hpp, is the source
+    import json
+    import subprocess
+    kernel = ROOT / "build" / "bin" / "shearcell"
+    if not kernel.exists():
+        pytest.skip("build/bin/shearcell not built (./install.sh)")
+    live = json.loads(subprocess.run([str(kernel), "schema", "--json"], capture_output=True, text=True,
+                                     check=True).stdout)
+    table = live["properties"]["numerics"]["properties"]["preset"]["x-presets"]
+    assert table == PRESETS
