@@ -42,7 +42,10 @@ add_library(shearcell_core STATIC
   kernel/src/world/scene_particles.cpp
   kernel/src/io/config.cpp
   kernel/src/io/keys.cpp
-  kernel/src/io/key_table.cpp
+  kernel/src/io/key_rules.cpp
+  kernel/src/io/key_reader.cpp
+  kernel/src/io/key_schema.cpp
+  kernel/src/io/key_markdown.cpp
   kernel/src/io/json_reader.cpp
   kernel/src/io/h5md_writer.cpp
   kernel/src/io/lammps_export.cpp

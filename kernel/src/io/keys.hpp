@@ -1,9 +1,10 @@
 // The kernel's config keys as one table (keys.cpp): each key's dotted path, type, unit,
 // default (a value, or a rule deriving it from keys read before it), allowed range or
 // choices, and a one-line meaning, with the Config field it fills. Everything else is made
-// from the table (key_table.cpp): the parser (read_keys), the resolved config
-// (keys_to_json), the JSON Schema the workflow validates against (`shearcell schema`,
-// workflow/schemas/kernel.schema.yaml) and the reference part of docs/config.md; a test
+// from the table: the parser (read_keys) and the resolved config (keys_to_json), in
+// key_reader.cpp; the JSON Schema the workflow validates against (`shearcell schema`,
+// workflow/schemas/kernel.schema.yaml), in key_schema.cpp; and the reference part of
+// docs/config.md, in key_markdown.cpp (the rules they share: key_rules.hpp). A test
 // regenerates both files and fails on any difference.
 //
 // Adding a key: one entry in keys.cpp (and the Config field it fills); then regenerate
