@@ -13,19 +13,12 @@ figure least disturbed by a shared machine). Build the other revision in a workt
 """
 import argparse
 import json
-import platform
 import subprocess
 import sys
+from pathlib import Path
 
-
-def cpu_model():
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from workflow.lib.numbers import cpu_model  # noqa: E402  (the project's one CPU-model reader)
 
 
 def table(stdout):
