@@ -30,6 +30,9 @@ add_custom_target(git_revision
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${VERSION_CPP} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${VERSION_CPP})
 
+# Every scene is its own world/scene_<name>.cpp: a new scene is a new file (and its entry in
+# world/scenes.hpp).
+file(GLOB SHEARCELL_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/kernel/src/world/scene_*.cpp)
 add_library(shearcell_core STATIC
   # by layer, bottom to top (kernel/src/README.md)
   kernel/src/base/interrupt.cpp
@@ -38,8 +41,7 @@ add_library(shearcell_core STATIC
   kernel/src/numerics/neighbor.cpp
   kernel/src/world/config.cpp
   kernel/src/world/scene.cpp
-  kernel/src/world/scene_couette.cpp
-  kernel/src/world/scene_particles.cpp
+  ${SHEARCELL_SCENE_SOURCES}
   kernel/src/io/config.cpp
   kernel/src/io/keys.cpp
   kernel/src/io/key_rules.cpp

@@ -264,7 +264,8 @@ def reduce_run(path, settings=None, run_id="", profile=""):
         "r_out": run.r_out,
         "d_small": run.d_small,
         "n_disks": int(run.radius.size),
-        "shear_start": run.shear_start,
+        "measured_phase": run.measured,
+        "measured_start": run.measured_start,
         "has_contacts": int(run.contacts is not None),
     })
     return ds

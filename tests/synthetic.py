@@ -43,10 +43,13 @@ def couette_phases(shear_start, shear_end):
     return [("compression", 0.0, c1), ("relaxation", c1, shear_start), (contract.SHEAR, shear_start, shear_end)]
 
 
-def write_phases(f, phases):
-    """/scene/phases as the kernel writes it: @names in order, a group per phase with start, end, unit."""
+def write_phases(f, phases, measured=None):
+    """/scene/phases as the kernel writes it: @names in order, @measured (when given), a group per
+    phase with start, end, unit."""
     ph = f.create_group(contract.PHASES)
     ph.attrs[contract.PHASE_NAMES] = [name for name, _, _ in phases]
+    if measured is not None:
+        ph.attrs[contract.PHASE_MEASURED] = measured
     for name, start, end in phases:
         g = ph.create_group(name)
         g.attrs[contract.PHASE_START], g.attrs[contract.PHASE_END] = float(start), float(end)

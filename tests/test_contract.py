@@ -155,14 +155,29 @@ def test_shear_starts_at_the_phase_named_shear(tmp_path):
     and the times count from it; the phases come back in the file's order."""
     phases = [("fill", 0.0, 2.0), ("stirring", 2.0, 3.5), (contract.SHEAR, 3.5, 3.6), ("rest", 3.6, 4.0)]
     run = contract.read_run(phased_run(tmp_path / "a.h5", phases, shear_start=3.5))
-    assert run.shear_start == 3.5
+    assert run.measured_start == 3.5 and run.measured == contract.SHEAR
     assert np.allclose(run.time, [0.0, 0.1])
     assert [(p.name, p.start, p.end) for p in run.phases] == phases
     assert run.phase("stirring") == contract.Phase("stirring", 2.0, 3.5)
     # the couette scene's list, as synthetic files and the kernel write it
     run = contract.read_run(phased_run(tmp_path / "b.h5", None, shear_start=5.0))
     assert [p.name for p in run.phases] == ["compression", "relaxation", "shear"]
-    assert run.shear_start == run.phase("shear").start == run.phase("relaxation").end == 5.0
+    assert run.measured_start == run.phase("shear").start == run.phase("relaxation").end == 5.0
+
+
+def test_times_count_from_the_phase_the_file_names_measured(tmp_path):
+    """A scene that does not shear names its measured phase (/scene/phases@measured); the times
+    and observables count from its start, and a name that is not a phase is refused."""
+    path = phased_run(tmp_path / "a.h5", [("heating", 0.0, 2.0), ("cooling", 2.0, 4.0)], shear_start=2.0)
+    with h5py.File(path, "a") as f:
+        f[contract.PHASES].attrs[contract.PHASE_MEASURED] = "cooling"
+    run = contract.read_run(path, verify=False)
+    assert run.measured == "cooling" and run.measured_start == 2.0
+    assert np.allclose(run.time, [0.0, 0.1])
+    with h5py.File(path, "a") as f:
+        f[contract.PHASES].attrs[contract.PHASE_MEASURED] = "settling"
+    with pytest.raises(ContractError, match=r"no phase 'settling' \(its phases: \['heating', 'cooling'\]\)"):
+        contract.read_run(path, verify=False)
 
 
 def test_a_file_without_a_shear_phase_is_refused(tmp_path):
@@ -192,7 +207,7 @@ def test_attribute_only_phases_read_as_the_couette_three(tmp_path):
         f[contract.PARAMETERS].attrs["config"] = '{"protocol": {"shear_time": 2.0}, ' + \
             f[contract.PARAMETERS].attrs["config"][1:]
     run = contract.read_run(path, verify=False)
-    assert run.shear_start == 5.0 and np.allclose(run.time, [0.0, 0.1])
+    assert run.measured_start == 5.0 and np.allclose(run.time, [0.0, 0.1])
     assert [(p.name, p.start, p.end) for p in run.phases] == [("compression", 0.0, 3.0), ("relaxation", 3.0, 5.0),
                                                               ("shear", 5.0, 7.0)]
 
@@ -207,7 +222,7 @@ def test_kernel_run_file_phases_read_by_name(tmp_path):
     run = contract.read_run(out)
     assert [(p.name, p.start) for p in run.phases] == [("shear", 0.0)]
     assert run.phases[0].end == pytest.approx(run.config["protocol"]["shear_time"])
-    assert run.shear_start == 0.0 and run.time[0] == 0.0
+    assert run.measured_start == 0.0 and run.time[0] == 0.0
 
 
 def study(dim, values, name="friction"):

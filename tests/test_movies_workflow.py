@@ -95,7 +95,7 @@ def test_smoke_movies_with_the_kernel(workdir):
             run = fr.run
         import h5py
         with h5py.File(h5, "r") as f:
-            t = f["observables/inner_ring_angle/time"][()] - run.shear_start
+            t = f["observables/inner_ring_angle/time"][()] - run.measured_start
             a = f["observables/inner_ring_angle/value"][()]
         shear = t >= 0
         np.testing.assert_allclose([run.ring_angle("inner", x) for x in t[shear]], a[shear], atol=1e-9)

@@ -111,7 +111,8 @@ TEST(Keys, ResolvedConfigHasEveryKeyAndOnlyThose) {
   const Config c = parse_config(json::object());
   std::size_t found = 0;
   for (const Key& k : config_keys()) {
-    if (k.path.find("[]") != std::string::npos || k.type == KeyType::Object || !k.scene.empty()) continue;
+    // the empty config's scene is couette: keys of the other scenes are not in it
+    if (k.path.find("[]") != std::string::npos || k.type == KeyType::Object || !k.allowed_in("couette")) continue;
     const json* v = at_path(c.resolved, k.path);
     if (k.emit == Key::Emit::Omit) {
       EXPECT_EQ(v, nullptr) << k.path << " should not be in the resolved config";
@@ -144,7 +145,7 @@ TEST(Keys, ResolvedConfigHasEveryKeyAndOnlyThose) {
 TEST(Keys, EveryKeyIsRead) {
   const Config base = parse_config(json::object());
   for (const Key& k : config_keys()) {
-    if (k.path.find("[]") != std::string::npos || !k.scene.empty() || k.def != Key::Default::Value) continue;
+    if (k.path.find("[]") != std::string::npos || !k.allowed_in("couette") || k.def != Key::Default::Value) continue;
     json v;
     if (k.type == KeyType::Number) {
       const double d = k.value.get<double>();
@@ -199,7 +200,8 @@ TEST(Keys, ADefaultConstructedConfigHoldsTheTablesDefaults) {
   const Config fresh;
   int compared = 0;
   for (const Key& k : config_keys()) {
-    if (k.path.find("[]") != std::string::npos || k.def != Key::Default::Value || !k.get) continue;
+    // a fresh Config is of the couette scene; another scene's own keys are read only with it
+    if (k.path.find("[]") != std::string::npos || k.def != Key::Default::Value || !k.get || !k.allowed_in("couette")) continue;
     const json v = k.get(fresh, 0);
     if (k.value.is_number() && v.is_number())
       EXPECT_EQ(v.get<double>(), k.value.get<double>()) << k.path;
@@ -274,7 +276,7 @@ TEST(Keys, ExclusivePairsAreRefusedByName) {
 
 TEST(Keys, SceneKeysAreRefusedElsewhere) {
   const std::string m = error_of({{"particles", {{{"position", {0, 0}}, {"radius", 0.004}}}}});
-  EXPECT_EQ(m.rfind("particles: only allowed with scene \"particles\"", 0), 0u) << m;
+  EXPECT_EQ(m.rfind("particles: only allowed with scene `particles`", 0), 0u) << m;
   const std::string n = error_of({{"scene", "particles"}, {"protocol", {{"shear_time", 1.0}}}});
   EXPECT_EQ(n.rfind("particles: missing value", 0), 0u) << n;
 }
@@ -291,10 +293,10 @@ TEST(Keys, CouetteKeysAreRefusedInAParticlesScene) {
                           "protocol.relax_time", "protocol.compression_steps", "protocol.compression_pause",
                           "protocol.rotate_in_preparation", "protocol.preparation_tangential_law"}) {
     const Key& k = config_key(key);
-    EXPECT_EQ(k.scene, "couette") << key;
+    EXPECT_EQ(k.scenes, std::vector<std::string>{"couette"}) << key;
     const json value = k.value.is_null() ? (k.type == KeyType::Choice ? json(k.choices[0].name) : json(0.5)) : k.value;
     const std::string m = error_of(with(key, value, particles));
-    EXPECT_EQ(m.rfind(std::string(key) + ": only allowed with scene \"couette\"", 0), 0u) << m;
+    EXPECT_EQ(m.rfind(std::string(key) + ": only allowed with scene `couette`", 0), 0u) << m;
     std::string pointer = "/" + k.path;
     std::replace(pointer.begin(), pointer.end(), '.', '/');
     EXPECT_FALSE(resolved.contains(json::json_pointer(pointer))) << key;
@@ -321,6 +323,7 @@ TEST(Keys, ChoicesOfLawsIntegratorsAndScenesAreTheirLists) {
       // and choosing it selects that index
       json j = with(key, list[i].first);
       if (list[i].first == "particles") j["particles"] = json::array({{{"position", {0.0, 0.0}}, {"radius", 0.00371}}});
+      if (list[i].first == "cooling") j["species"] = {{{"count", 50}}, {{"count", 0}}};  // a gas
       const Config c = parse_config(j);
       const std::size_t chosen = key == "numerics.integrator"  ? c.integrator
                                  : key == "contact.elastic_law" ? c.laws.elastic

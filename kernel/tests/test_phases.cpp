@@ -88,7 +88,7 @@ std::vector<FilePhase> read_file_phases(const std::string& path) {
 // Compression, relaxation, shear, contiguous from 0 to the end; shear starts where the fill's
 // compression and protocol.relax_time put it.
 TEST(Phases, CouetteListsCompressionRelaxationShearInOrder) {
-  // derived.shear_start of this cell with one stroke and with three, pinned to the last bit
+  // derived.measured_start of this cell with one stroke and with three, pinned to the last bit
   const std::map<int, double> pinned = {{1, 0.4595999999999999}, {3, 0.5595999999999999}};
   for (int steps : {1, 3}) {
     const Config c = parse_config(cell({{"compression_steps", steps}, {"compression_pause", 0.05}}));
@@ -104,7 +104,7 @@ TEST(Phases, CouetteListsCompressionRelaxationShearInOrder) {
     EXPECT_EQ(s.phases[0].end, (fill - 0.09) / 0.05 + (steps - 1) * 0.05);
     EXPECT_EQ(s.start_of(kShear), s.phases[0].end + 0.1);
     EXPECT_EQ(s.end, s.start_of(kShear) + 0.2);
-    EXPECT_EQ(c.derived.at("shear_start").get<double>(), s.start_of(kShear));
+    EXPECT_EQ(c.derived.at("measured_start").get<double>(), s.start_of(kShear));
     EXPECT_EQ(s.start_of(kShear), pinned.at(steps));
     EXPECT_NO_THROW(s.check());
   }
@@ -174,6 +174,7 @@ TEST(Phases, CheckRefusesGapsOverlapsAndRepeats) {
   EXPECT_TRUE(refused({{"shear", 0.0, 1.0}, {"shear", 1.0, 2.0}}, 2.0));
   EXPECT_TRUE(refused({{"shear", 0.0, 1.0}}, 2.0));  // short of the end
   EXPECT_FALSE(refused({{"a", 0.0, 1.0}, {"shear", 1.0, 2.0}}, 2.0));
+  EXPECT_TRUE(refused({{"a", 0.0, 1.0}, {"b", 1.0, 2.0}}, 2.0));  // the measured phase (shear) is not one of them
 }
 
 // The run file lists the schedule's phases in order, each with its start and end in s; the
@@ -193,7 +194,7 @@ TEST(Phases, RunFileHoldsThePhases) {
     EXPECT_EQ(file[k].unit, "s");
   }
   const H5mdFrame f = read_h5md_frame(out.string(), 0);
-  EXPECT_EQ(f.shear_start, s.start_of(kShear));
+  EXPECT_EQ(f.measured_start, s.start_of(kShear));
   fs::remove(out);
 
   const fs::path two = fs::temp_directory_path() / "shearcell_phases_particles.h5";
@@ -254,7 +255,7 @@ TEST(Phases, ExportReadsAttributeOnlyPhases) {
     H5Gclose(g);
     H5Fclose(f);
   }
-  EXPECT_EQ(read_h5md_frame(out.string(), 0).shear_start, shear_start);
+  EXPECT_EQ(read_h5md_frame(out.string(), 0).measured_start, shear_start);
   {
     const hid_t f = H5Fopen(out.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);

@@ -33,7 +33,7 @@ std::pair<std::size_t, double> run_and_read(const nlohmann::json& cfg, const std
   EXPECT_EQ(sim.run(straight_run(out.string())), kOk);
   const H5mdFrame f = read_h5md_frame(out.string(), -1);
   fs::remove(out);
-  return {f.frames, f.time - f.shear_start};
+  return {f.frames, f.time - f.measured_start};
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ from .errors import ChecksumError, ContractError
 from .frames import RunFrames, Snapshot
 from .geometry import Geometry
 from .names import (ANGULAR_VELOCITY, CONTACT_FIELDS, CONTACTS, DISKS, MASS, OBSERVABLES, PARAMETERS, PARTNER_KINDS,
-                    PARTNER_KINDS_ATTR, PHASE_END, PHASE_NAMES, PHASE_START, PHASES, POSITION, RADIUS,
+                    PARTNER_KINDS_ATTR, PHASE_END, PHASE_MEASURED, PHASE_NAMES, PHASE_START, PHASES, POSITION, RADIUS,
                     SCENE_POSITIONS, SHEAR, SPECIES, TIME_SERIES, VELOCITY, WALLS, partner_kinds)
 from .netcdf import (COMPRESS_FROM, COMPRESSION, ENGINE, PARAMETER_DIM_ATTR, config_of, geometry_of, history_line,
                      open_dataset, parameter_dim, run_configs, tail_decay_rate, walls_of, write_dataset)
@@ -31,7 +31,7 @@ __all__ = [
     "CHECKSUM_HEADER", "HDF5_SIGNATURE", "USERBLOCK", "checksum_problem", "seal_result", "verify_result",
     "ChecksumError", "ContractError", "RunFrames", "Snapshot", "Geometry",
     "ANGULAR_VELOCITY", "CONTACT_FIELDS", "CONTACTS", "DISKS", "MASS", "OBSERVABLES", "PARAMETERS", "PARTNER_KINDS",
-    "PARTNER_KINDS_ATTR", "PHASE_END", "PHASE_NAMES", "PHASE_START", "PHASES", "POSITION", "RADIUS",
+    "PARTNER_KINDS_ATTR", "PHASE_END", "PHASE_MEASURED", "PHASE_NAMES", "PHASE_START", "PHASES", "POSITION", "RADIUS",
     "SCENE_POSITIONS", "SHEAR", "SPECIES", "TIME_SERIES", "VELOCITY", "WALLS", "partner_kinds",
     "COMPRESS_FROM", "COMPRESSION", "ENGINE", "PARAMETER_DIM_ATTR", "config_of", "geometry_of", "history_line",
     "open_dataset", "parameter_dim", "run_configs", "tail_decay_rate", "walls_of", "write_dataset",

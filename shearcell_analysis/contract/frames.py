@@ -56,7 +56,7 @@ class RunFrames:
         c = self.run.contacts
         self._contact_time = None
         if c is not None:
-            self._contact_time = self._f[f"{CONTACTS}/time"][()] - self.run.shear_start
+            self._contact_time = self._f[f"{CONTACTS}/time"][()] - self.run.measured_start
 
     def __enter__(self):
         return self

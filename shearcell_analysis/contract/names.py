@@ -14,7 +14,8 @@ SCENE_POSITIONS = ("initial_position", "compressed_position")
 PHASES = "scene/phases"                 # the scene's phases: attr PHASE_NAMES, a group per phase
 PHASE_NAMES = "names"                   # attribute of PHASES: the phase names, in time order
 PHASE_START, PHASE_END = "start", "end"  # attributes of PHASES/<name> (s, simulated time; attr unit)
-SHEAR = "shear"                         # the phase whose start the analysis measures times from
+PHASE_MEASURED = "measured"             # attribute of PHASES: the phase the analysis measures times from
+SHEAR = "shear"                         # the measured phase of the scenes that shear, and of files without PHASE_MEASURED
 # Files whose PHASES holds attributes only (no PHASE_NAMES): the start of shear is this one.
 ATTR_ONLY_SHEAR_START = "relaxation_end"
 PARAMETERS = "parameters"               # attrs: config (resolved, JSON), derived (JSON)

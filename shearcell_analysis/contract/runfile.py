@@ -13,7 +13,7 @@ from .errors import ContractError
 from .geometry import Geometry
 from .names import (ANGULAR_VELOCITY, ATTR_ONLY_SHEAR_START, CONTACT_FIELDS, CONTACTS, DISKS, OBSERVABLES, PARAMETERS,
                     PARTNER_KINDS, PARTNER_KINDS_ATTR, PHASE_END, PHASE_NAMES, PHASE_START, PHASES, POSITION, RADIUS,
-                    SCENE_POSITIONS, SHEAR, SPECIES, TIME_SERIES, VELOCITY, WALLS, partner_kinds)
+                    SCENE_POSITIONS, SHEAR, PHASE_MEASURED, SPECIES, TIME_SERIES, VELOCITY, WALLS, partner_kinds)
 
 
 def _attr_text(value):
@@ -101,6 +101,12 @@ def _read_phases(f, path, config):
     return tuple(phases)
 
 
+def _measured_name(f):
+    """The phase /scene/phases@measured names; SHEAR in files written before scenes named it."""
+    raw = f[PHASES].attrs.get(PHASE_MEASURED, SHEAR)
+    return raw.decode() if isinstance(raw, bytes) else str(raw)
+
+
 def _phase(phases, name, path):
     for p in phases:
         if p.name == name:
@@ -110,7 +116,7 @@ def _phase(phases, name, path):
 
 @dataclass
 class Run:
-    time: np.ndarray            # [T] s after the start of shear
+    time: np.ndarray            # [T] s after the start of the measured phase (shear)
     position: np.ndarray        # [T, N, 2] m
     velocity: np.ndarray        # [T, N, 2] m s-1
     omega: np.ndarray           # [T, N] s-1, counter-clockwise positive
@@ -119,10 +125,11 @@ class Run:
     config: dict                # the resolved config (/parameters@config): every key filled in
     derived: dict
     walls: dict                 # {"inner": {attrs}, "outer": {attrs}}
-    shear_start: float
+    measured_start: float       # s, simulated time: where the measured phase starts (time's 0)
     creator_version: str = "unknown"
     contacts: Contacts = None
     phases: tuple = ()                              # the scene's Phase list, in time order
+    measured: str = SHEAR                           # the name of the measured phase
     scene: dict = field(default_factory=dict)       # initial/compressed positions [N, 2]
     observables: dict = field(default_factory=dict)  # name -> (time [S], value [S], unit)
     path: str = ""
@@ -192,7 +199,8 @@ def _read_run(f, path, lazy=False):
         raise ContractError(f"{path}: no /{PARAMETERS}@config")
     config = json.loads(_attr_text(params["config"]))
     phases = _read_phases(f, path, config)
-    shear_start = _phase(phases, SHEAR, path).start
+    measured = _measured_name(f)
+    measured_start = _phase(phases, measured, path).start
     derived = json.loads(_attr_text(params["derived"])) if "derived" in params else {}
     walls = {}
     for name in WALLS:
@@ -202,13 +210,13 @@ def _read_run(f, path, lazy=False):
             walls[name]["bump_angle0"] = g["bump_angle0"][()]
     creator = _attrs(f["h5md/creator"]) if "h5md/creator" in f else {}
     run = Run(
-        time=disks[f"{POSITION}/time"][()] - shear_start,
+        time=disks[f"{POSITION}/time"][()] - measured_start,
         position=load(disks[f"{POSITION}/value"]),
         velocity=load(disks[f"{VELOCITY}/value"]),
         omega=load(disks[f"{ANGULAR_VELOCITY}/value"]),
         radius=_need(f, f"{DISKS}/{RADIUS}", path)[()],
         species=_need(f, f"{DISKS}/{SPECIES}", path)[()],
-        config=config, derived=derived, walls=walls, shear_start=shear_start, phases=phases,
+        config=config, derived=derived, walls=walls, measured_start=measured_start, phases=phases, measured=measured,
         creator_version=str(creator.get("version", "unknown")), path=path,
     )
     T, N = run.time.size, run.radius.size
@@ -239,7 +247,7 @@ def _read_run(f, path, lazy=False):
     if OBSERVABLES in f:
         for name, g in f[OBSERVABLES].items():
             unit = _attrs(g).get("unit", _attrs(g["value"]).get("unit", "1"))
-            run.observables[name] = (g["time"][()] - shear_start, g["value"][()], str(unit))
+            run.observables[name] = (g["time"][()] - measured_start, g["value"][()], str(unit))
     return run
 
 

@@ -284,6 +284,20 @@ properties:
       vmin: {type: [number, "null"], description: "lower end of the colour scale; null: the field's own", default: null}
       vmax: {type: [number, "null"], description: "upper end of the colour scale; null: the field's own (stress: 99th percentile)", default: null}
       runtime_min: {type: integer, minimum: 1, description: "runtime of a movie job (minutes, for SLURM)", default: 120}
+  scenes:
+    type: object
+    additionalProperties: false
+    description: "runs of the kernel's scenes other than the paper's cell (workflow/rules/scenes.smk)"
+    default: {}
+    properties:
+      cooling:
+        type: object
+        additionalProperties: false
+        description: "a granular gas cooling freely between the rings (`snakemake cooling`, docs/model.md): the kernel config `config`, `seeds` seeds, its mean kinetic energy against Haff's law"
+        default: {}
+        properties:
+          config: {type: string, description: "the kernel config of the gas (scene cooling; one disk size, no friction, for Haff's formula)", default: "examples/cooling.json"}
+          seeds: {type: integer, minimum: 1, description: "independent runs: kernel seeds 1 + seed_offset ... seeds + seed_offset", default: 3}
   kernel_bin:
     type: string
     description: >

@@ -82,7 +82,7 @@ def show(path, field="vt", time=None, screenshot=None, size=(1000, 800)):
         rd.AmbientColor = rd.DiffuseColor = [0.75, 0.75, 0.75]
     clock = pv.AnnotateTimeFilter(registrationName="time after shear start", Input=reader)
     clock.Format = "t = {time:.2f} s after shear start"
-    clock.Shift = -meta["shear_start"]
+    clock.Shift = -meta["measured_start"]
     label_display = pv.Show(clock, view)
     label_display.FontSize = 14
     label_display.WindowLocation = "Upper Left Corner"
@@ -90,7 +90,7 @@ def show(path, field="vt", time=None, screenshot=None, size=(1000, 800)):
     view.OrientationAxesVisibility = 0
     scene = pv.GetAnimationScene()
     scene.UpdateAnimationUsingDataTimeSteps()
-    t = times[0] if time is None else min(times, key=lambda x: abs(x - (time + meta["shear_start"])))
+    t = times[0] if time is None else min(times, key=lambda x: abs(x - (time + meta["measured_start"])))
     scene.AnimationTime = t
     view.ViewTime = t
     pv.SetActiveSource(reader)

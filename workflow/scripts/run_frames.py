@@ -36,11 +36,11 @@ class RunInfo:
 
     def __init__(self, run, title):
         self.path = run.path
-        self.time = np.asarray(run.time)          # [T] snapshot times, s after the start of shear
+        self.time = np.asarray(run.time)          # [T] snapshot times, s after the start of the measured phase
         self.radius = np.asarray(run.radius)
         self.species = np.asarray(run.species)
         self.config = run.config
-        self.shear_start = run.shear_start
+        self.measured_start = run.measured_start
         self.has_contacts = run.contacts is not None
         self.title = title
         self.geometry = run.geometry
@@ -95,7 +95,7 @@ class Frames:
         datasets = {key: {"path": p, "shape": shape, "dtype": dtype}
                     for key, (p, shape, dtype) in self._rf.datasets().items() if key != "time"}
         run, g = self.run, self.run.geometry
-        meta = {"shear_start": run.shear_start, "r_in": g.r_in, "r_out": g.r_out, "d_small": g.d_small,
+        meta = {"measured_start": run.measured_start, "r_in": g.r_in, "r_out": g.r_out, "d_small": g.d_small,
                 "omega_in": run.walls["inner"]["omega"], "omega_out": run.walls["outer"]["omega"],
                 "driving_ring": run.drive_ring, "wall_speed": run.wall_speed}
         return {"datasets": datasets, "times": [float(t) for t in self._rf.stored_time],

@@ -114,7 +114,7 @@ def main(argv=None):
         if r.ok:
             run = contract.read_run(r.out)
             # compression, relaxation and shear: the whole run
-            total = float(run.shear_start) + float(d["shear_time"])
+            total = float(run.measured_start) + float(d["shear_time"])
             status.update({"simulated_s": total, "cost": r.cpu_s / total,
                            "ns_per_particle_step": 1e9 * r.cpu_s / (total / d["dt"] * d["n_disks"]),
                            "trajectory_digest": trajectory_digest(run)})

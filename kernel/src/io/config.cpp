@@ -46,8 +46,16 @@ void check_run_size(Config& c, const Schedule& s) {
     throw ConfigError(std::string(c.particles.empty() ? "walls.outer.radius" : "particles[].position") +
                       ": the region the disks can reach is " + number_text(2 * s.extent) + " m across, " + number_text(cells) +
                       " neighbour cells of " + number_text(2 * rmax + c.skin) + " m, more than " + number_text(kMaxGridCells));
+  if (c.snap_count > 0) {
+    const Phase& m = s.phase(s.measured);
+    const double last = c.snap_start + (c.snap_count - 1) * c.snap_interval;
+    if (last > (m.end - m.start) * (1 + 1e-12))
+      throw ConfigError("output.snapshots: the last snapshot (" + number_text(last) + " s after the start of " + m.name +
+                        ") is after the end of " + m.name + " (" + number_text(m.end - m.start) + " s)");
+  }
   c.derived["steps"] = static_cast<std::int64_t>(steps);
-  c.derived["shear_start"] = s.start_of(kShear);
+  c.derived["measured_phase"] = s.measured;
+  c.derived["measured_start"] = s.measured_start();
 }
 
 }  // namespace
@@ -80,13 +88,6 @@ static void check_relations(Config& c) {
   if (c.lattice_spacing < dmax * (1 - 1e-12))
     fail("fill.lattice_spacing",
          "must be >= the largest diameter (" + number_text(dmax) + " m), or the lattice starts with overlaps");
-  const double w = std::max(std::abs(c.inner.omega), std::abs(c.outer.omega));
-  if (c.shear_time == 0) {
-    if (w == 0) fail("protocol.shear_time", "missing value: no ring rotates, so revolutions are undefined");
-    c.shear_time = c.shear_revolutions * 2 * M_PI / w;
-  } else {
-    c.shear_revolutions = w > 0 ? c.shear_time * w / (2 * M_PI) : 0;
-  }
   if (c.near_skin > c.skin)
     fail("numerics.near_skin", "must be at most numerics.skin (" + number_text(c.skin) + " m), got " + number_text(c.near_skin) +
                                    ": the near list is selected from the table");
@@ -206,9 +207,6 @@ static void derive(Config& c) {
   if (c.snap_count > 0 && c.snap_interval < c.dt)
     throw ConfigError("output.snapshots.interval: " + number_text(c.snap_interval) +
                       " s is shorter than dt = " + number_text(c.dt) + " s");
-  if (c.snap_count > 0 && c.snap_start + (c.snap_count - 1) * c.snap_interval > c.shear_time * (1 + 1e-12))
-    throw ConfigError("output.snapshots: the last snapshot (" + number_text(c.snap_start + (c.snap_count - 1) * c.snap_interval) +
-                      " s after the start of shear) is after the end of shear (" + number_text(c.shear_time) + " s)");
   if (c.observables_interval < c.dt)
     throw ConfigError("output.observables_interval: shorter than dt = " + number_text(c.dt) + " s");
 
@@ -225,7 +223,7 @@ static void derive(Config& c) {
   c.derived["dt"] = c.dt;
   c.derived["tc_over_dt"] = c.tc_over_dt;
   c.derived["tc_over_dt_pair"] = tc_pair;
-  c.derived["shear_time"] = c.shear_time;
+  if (c.shear_time > 0) c.derived["shear_time"] = c.shear_time;
 }
 
 Config load_config(const std::string& path) {

@@ -241,6 +241,7 @@ std::string build_image(const World& w, const OutputBuffers& out, const RunInfo&
     std::vector<std::string> names;
     for (const Phase& p : info.phases) names.push_back(p.name);
     attr_strings(phases, "names", names);
+    attr_string(phases, "measured", info.measured);
     for (const Phase& p : info.phases) {
       H g = group(phases, p.name.c_str());
       attr_num(g, "start", p.start);

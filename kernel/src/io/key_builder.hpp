@@ -44,7 +44,7 @@ struct K {
   K& lt(double x) { return k.has_hi = true, k.hi_open = true, k.hi = x, *this; }
   K& le(double x) { return k.has_hi = true, k.hi_open = false, k.hi = x, *this; }
   K& exclusive(std::string other) { return k.exclusive = std::move(other), *this; }
-  K& scene(std::string s) { return k.scene = std::move(s), *this; }
+  K& scene(std::string s) { return k.scenes.push_back(std::move(s)), *this; }  // call once per scene
   K& annotate(const std::string& name, nlohmann::json v) { return k.annotations[name] = std::move(v), *this; }
   K& omit() { return k.emit = Key::Emit::Omit, *this; }
   K& null_in_resolved() { return k.emit = Key::Emit::Null, *this; }

@@ -67,7 +67,7 @@ std::string md_meaning(const Key& k) {
   if (k.type == KeyType::Choice)
     for (const KeyChoice& ch : k.choices) s += "; `" + ch.name + "`: " + ch.doc;
   if (!partner(k).empty()) s += "; exclusive with `" + partner(k) + "`";
-  if (!k.scene.empty()) s += "; only with scene `" + k.scene + "`";
+  if (!k.scenes.empty()) s += "; only with scene " + k.scenes_text();
   if (k.emit == Key::Emit::Omit) s += "; not in the resolved config (`" + partner(k) + "` carries it)";
   if (k.emit == Key::Emit::Null) s += "; null in the resolved config";
   return md_escape(s);

@@ -1,5 +1,6 @@
 // The key table's parser (read_keys: every key of a JSON config into Config, each error naming
 // its key) and the resolved config it writes back (keys_to_json).
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -17,6 +18,16 @@ namespace shearcell {
 using nlohmann::json;
 using ojson = nlohmann::ordered_json;
 using namespace key_rules;
+
+bool Key::allowed_in(const std::string& scene) const {
+  return scenes.empty() || std::find(scenes.begin(), scenes.end(), scene) != scenes.end();
+}
+
+std::string Key::scenes_text() const {
+  std::string out;
+  for (std::size_t i = 0; i < scenes.size(); ++i) out += (i == 0 ? "" : i + 1 == scenes.size() ? " or " : ", ") + ("`" + scenes[i] + "`");
+  return out;
+}
 
 std::string Key::section() const {
   const auto p = path.rfind('.');
@@ -55,8 +66,8 @@ void check_unknown(const json& obj, const std::string& table_prefix, const std::
 void read_one(JsonReader& r, const Key& k, Config& c, std::size_t i, const std::string& scene) {
   const std::string n = k.name();
   const bool present = r.has(n);
-  if (!k.scene.empty() && k.scene != scene) {
-    if (present) r.fail(n, "only allowed with scene \"" + k.scene + "\"");
+  if (!k.allowed_in(scene)) {
+    if (present) r.fail(n, "only allowed with scene " + k.scenes_text());
     return;
   }
   if (present && !k.exclusive.empty()) {
@@ -118,8 +129,8 @@ void read_one(JsonReader& r, const Key& k, Config& c, std::size_t i, const std::
 void read_list(JsonReader& r, const Key& k, Config& c, const std::string& scene) {
   const std::string n = k.name();
   const bool present = r.has(n);
-  if (!k.scene.empty() && k.scene != scene) {
-    if (present) r.fail(n, "only allowed with scene \"" + k.scene + "\"");
+  if (!k.allowed_in(scene)) {
+    if (present) r.fail(n, "only allowed with scene " + k.scenes_text());
     return;
   }
   const auto elements = elements_of(k);
@@ -178,7 +189,7 @@ json keys_to_json(const Config& c) {
   const std::string scene = scene_name(c);
   for (const Key& k : config_keys()) {
     if (is_element(k) || k.type == KeyType::Object) continue;
-    if (!k.scene.empty() && k.scene != scene) continue;
+    if (!k.allowed_in(scene)) continue;
     if (k.type == KeyType::List) {
       json arr = json::array();
       const auto elements = elements_of(k);

@@ -24,6 +24,14 @@ namespace {
 
 ojson to_ojson(const json& v) { return ojson::parse(v.dump()); }
 
+// x-scene: the scene's name, or the list of them when a key serves several.
+ojson scene_tag(const Key& k) {
+  if (k.scenes.size() == 1) return k.scenes.front();
+  ojson a = ojson::array();
+  for (const auto& s : k.scenes) a.push_back(s);
+  return a;
+}
+
 ojson property_schema(const Key& k) {
   ojson s = ojson::object();
   auto type = [&](const char* t) {
@@ -72,7 +80,7 @@ ojson property_schema(const Key& k) {
     case Key::Default::Required: s["x-required"] = true; break;
   }
   if (!partner(k).empty()) s["x-exclusive-with"] = partner(k);
-  if (!k.scene.empty()) s["x-scene"] = k.scene;
+  if (!k.scenes.empty()) s["x-scene"] = scene_tag(k);
   if (k.emit == Key::Emit::Omit) s["x-resolved"] = "omitted: " + partner(k) + " carries the resolved value";
   for (const auto& [name, v] : k.annotations.items()) s[name] = to_ojson(v);
   return s;
@@ -125,7 +133,7 @@ ojson schema_ordered() {
       ojson l = {{"type", "array"}, {"minItems", 1}, {"description", k.doc}};
       if (k.default_length > 0) l["default"] = to_ojson(resolved.at(k.path));
       if (k.def == Key::Default::Required) l["x-required"] = true;
-      if (!k.scene.empty()) l["x-scene"] = k.scene;
+      if (!k.scenes.empty()) l["x-scene"] = scene_tag(k);
       l["items"] = item;
       parent[n] = l;
       tokens.push_back("items");

@@ -91,6 +91,27 @@ std::vector<Key> law_keys(List list, const std::string& choice) {
   return out;
 }
 
+// The keys the scenes own (world/scene.hpp): a section <name> per scene that declares any, its
+// numbers under it, each allowed with that scene only; each default is the declaration's.
+std::vector<Key> scene_own_keys() {
+  std::vector<Key> out;
+  for_each_type(Scenes{}, [&](auto t) {
+    using S = typename decltype(t)::type;
+    const auto keys = shearcell::scene_keys<S>();
+    if (keys.empty()) return;
+    out.push_back(object(S::name, std::string("the ") + S::name + " scene's own keys"));
+    for (const SceneKey& k : keys) {
+      const std::string path = std::string(S::name) + "." + k.key;
+      K b = number(path, [path](Config& c, std::size_t) -> double& { return c.scene_numbers[path]; })
+                .unit(k.unit).def(k.def).scene(S::name).doc(k.doc);
+      if (k.lo_open) b.gt(k.lo);
+      else b.ge(k.lo);
+      out.push_back(b);
+    }
+  });
+  return out;
+}
+
 // Puts `keys` right after the key `path` of t.
 void splice_after(std::vector<Key>& t, const std::string& path, const std::vector<Key>& keys) {
   auto at = std::find_if(t.begin(), t.end(), [&](const Key& k) { return k.path == path; });
@@ -108,7 +129,8 @@ std::vector<Key> ring_keys(const std::string& ring, double radius, double omega,
           .unit("m").def(radius).gt(0)
           .doc(in ? "radius of the smooth cylinder" : "radius of the smooth cylinder after compression"),
       number(p + ".omega", [R](Config& c, std::size_t) -> double& { return R(c).omega; })
-          .unit("s-1").def(omega).doc("angular velocity during shear, counter-clockwise positive"),
+          .unit("s-1").def(omega).scene("couette").scene("particles")
+          .doc("angular velocity during shear, counter-clockwise positive"),
       number(p + ".bump_radius", [R](Config& c, std::size_t) -> double& { return R(c).bump_radius; })
           .unit("m").def(1e-3).ge(0).doc("radius of the bumps glued to the ring; 0: a smooth ring"),
       number(p + ".bump_spacing", [R](Config& c, std::size_t) -> double& { return R(c).bump_spacing; })
@@ -260,10 +282,11 @@ std::vector<Key> make_table() {
           .scene("couette")
           .doc("the tangential force before the shear starts (compression and relaxation), e.g. static friction "
                "(spring, k_t = contact.alpha k_n) while the packing forms and contact.tangential_law after"),
-      number("protocol.shear_revolutions", FIELD(c.shear_revolutions)).def(2.0).gt(0).omit()
+      number("protocol.shear_revolutions", FIELD(c.shear_revolutions)).def(2.0).gt(0).omit().scene("couette").scene("particles")
           .doc("length of the shear phase in revolutions of the faster ring"),
       number("protocol.shear_time", FIELD(c.shear_time)).unit("s").gt(0)
           .absent("shear_revolutions / (|omega| / 2 pi) of the faster ring").exclusive("protocol.shear_revolutions")
+          .scene("couette").scene("particles")
           .doc("length of the phase shear (particles: the run's one phase)"),
 
       object("numerics", "time step, integrator, neighbour lists"),
@@ -340,6 +363,8 @@ std::vector<Key> make_table() {
           .doc("mass"),
   };
   t.insert(t.end(), rest.begin(), rest.end());
+  const std::vector<Key> scenes = scene_own_keys();
+  t.insert(t.end(), scenes.begin(), scenes.end());
   return t;
 }
 

@@ -59,7 +59,7 @@ struct Key {
   std::vector<KeyChoice> choices;  // Choice keys
 
   std::string exclusive;  // full path of a key that must not be given together with this one
-  std::string scene;      // non-empty: allowed only with this scene (and required there if Required)
+  std::vector<std::string> scenes;  // non-empty: allowed only with these scenes (and required there if Required)
   // Data the workflow reads from the generated schema, as "x-..." members of the key's
   // property (numerics.preset: what each preset sets).
   nlohmann::json annotations = nlohmann::json::object();
@@ -79,6 +79,8 @@ struct Key {
   std::function<std::size_t(const Config&)> size;
   std::size_t default_length = 0;  // a list's length when absent (0: absent)
 
+  bool allowed_in(const std::string& scene) const;  // scenes empty, or scene one of them
+  std::string scenes_text() const;                  // "`couette`", "`couette` or `particles`"
   std::string section() const;  // "contact" for "contact.k_n", "" at the top level
   std::string name() const;     // "k_n"
 };

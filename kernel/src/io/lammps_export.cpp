@@ -85,6 +85,9 @@ class Reader {
     if (H5Dread(d, mem, ms, s, H5P_DEFAULT, out.data()) < 0) fail(p, "cannot be read");
     return out;
   }
+  bool has_attr(const std::string& obj, const char* name) const {
+    return exists(obj) && H5Aexists_by_name(f_, obj.c_str(), name, H5P_DEFAULT) > 0;
+  }
   double attr_double(const std::string& obj, const char* name) const {
     if (!exists(obj)) fail(obj, "missing");
     if (H5Aexists_by_name(f_, obj.c_str(), name, H5P_DEFAULT) <= 0) fail(obj + "@" + name, "missing");
@@ -193,21 +196,24 @@ H5mdFrame read_h5md_frame(const std::string& path, long frame) {
   }
   f.box_edge = r.read<double>(D + "/box/edges", H5T_NATIVE_DOUBLE)[0];
   f.config = r.attr_string("/parameters", "config");
-  // The start of the phase named "shear" (/scene/phases/shear@start); a file whose
-  // /scene/phases holds attributes only has it as /scene/phases@shear_start.
-  const std::string shear = std::string("/scene/phases/") + kShear;
-  f.shear_start = r.exists(shear) || !r.exists("/scene/phases") ? r.attr_double(shear, "start")
-                                                                 : r.attr_double("/scene/phases", "shear_start");
+  // The start of the measured phase (/scene/phases@measured names it; files without the
+  // attribute measure shear); a file whose /scene/phases holds attributes only has it as
+  // /scene/phases@shear_start.
+  const std::string measured = std::string("/scene/phases/") + (r.has_attr("/scene/phases", "measured")
+                                                                   ? r.attr_string("/scene/phases", "measured")
+                                                                   : std::string(kShear));
+  f.measured_start = r.exists(measured) || !r.exists("/scene/phases") ? r.attr_double(measured, "start")
+                                                                       : r.attr_double("/scene/phases", "shear_start");
   const auto cfg = nlohmann::json::parse(f.config);
   f.n_species = cfg.at("species").size();
   for (std::int32_t s : f.species)
     if (s < 0 || static_cast<std::size_t>(s) >= f.n_species) r.fail(D + "/species", "holds an unknown species");
   f.inner = read_ring(r, "/walls/inner");
   f.outer = read_ring(r, "/walls/outer");
-  // Snapshots are taken during shear, where each ring is at its final radius and has
-  // turned by omega (t - shear start).
+  // Snapshots are taken during the measured phase, where each ring is at its final radius
+  // and has turned by omega (t - its start).
   for (H5mdRing* ring : {&f.inner, &f.outer}) {
-    ring->angle = f.time >= f.shear_start ? ring->omega * (f.time - f.shear_start) : 0.0;
+    ring->angle = f.time >= f.measured_start ? ring->omega * (f.time - f.measured_start) : 0.0;
     place_bumps(*ring);
   }
   return f;

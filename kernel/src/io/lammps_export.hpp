@@ -27,7 +27,7 @@ struct H5mdFrame {
   std::size_t frames = 0;  // snapshots in the file
   std::size_t index = 0;   // the one read
   std::int64_t step = 0;
-  double time = 0, shear_start = 0, box_edge = 0;
+  double time = 0, measured_start = 0, box_edge = 0;  // measured_start: /scene/phases@measured's start
   std::vector<double> x, y, vx, vy, w, radius, mass;
   std::vector<std::int32_t> species;
   std::size_t n_species = 0;

@@ -52,6 +52,7 @@ struct OutputBuffers {
 struct RunInfo {
   std::string git_revision;
   std::vector<Phase> phases;  // the scene's schedule, written as /scene/phases
+  std::string measured;       // the phase snapshot times count from, /scene/phases@measured
 };
 
 // Builds the file in memory, seals it with its checksum and writes it atomically

@@ -179,7 +179,7 @@ std::vector<BenchRow> run_bench_cases(const std::vector<std::string>& names, con
     auto sim = std::make_unique<Simulation>(parse_config(cfg));
     World& w = sim->world();
     sim->init();
-    const long prep = std::lround((sim->schedule().start_of(kShear) + warm) / w.dt);
+    const long prep = std::lround((sim->schedule().measured_start() + warm) / w.dt);
     if (o.verbose)
       std::fprintf(stderr, "bench: %s: %zu disks, preparing %ld steps (compression, relaxation, %.1f s)\n", name,
                    w.d.n, prep, warm);

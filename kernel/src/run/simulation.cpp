@@ -135,15 +135,15 @@ Simulation::Events Simulation::plan_events(const RunOptions& o) const {
   const Config& c = w_.cfg;
   Events e;
   e.end = total_steps();
-  const double shear_start = s_.start_of(kShear);
-  e.shear = to_step(shear_start, w_.dt);
+  const double measured_start = s_.measured_start();
+  e.measured = to_step(measured_start, w_.dt);
   // intervals longer than the run mean "once": capped there, so that the step counts fit
   const double span = s_.end + w_.dt;
   e.obs_every = std::max(1L, to_step(std::min(c.observables_interval, span), w_.dt));
   e.ckpt_every = std::max(1L, to_step(std::min(c.checkpoint_interval, span), w_.dt));
   e.stop = o.stop_at >= 0 ? to_step(std::min(o.stop_at, span), w_.dt) : -1;
   for (int k = 0; k < c.snap_count; ++k)
-    e.snaps.push_back(to_step(shear_start + c.snap_start + k * c.snap_interval, w_.dt));
+    e.snaps.push_back(to_step(measured_start + c.snap_start + k * c.snap_interval, w_.dt));
   return e;
 }
 
@@ -203,7 +203,7 @@ bool Simulation::time_loop(const RunOptions& o, const Events& e, Loop& l) {
       std::cerr << "shearcell: interrupted at t = " << w_.t << " s; continue with --resume\n";
       return false;
     }
-    if (s == e.shear && out_.compressed_pos.empty()) {
+    if (s == e.measured && out_.compressed_pos.empty()) {
       for (std::size_t i = 0; i < w_.d.n; ++i) {
         out_.compressed_pos.push_back(w_.d.x[i]);
         out_.compressed_pos.push_back(w_.d.y[i]);
@@ -220,7 +220,7 @@ bool Simulation::time_loop(const RunOptions& o, const Events& e, Loop& l) {
     next = std::min(next, (s / e.obs_every + 1) * e.obs_every);
     next = std::min(next, (s / e.ckpt_every + 1) * e.ckpt_every);
     if (l.next_snap < e.snaps.size()) next = std::min(next, e.snaps[l.next_snap]);
-    if (s < e.shear) next = std::min(next, e.shear);
+    if (s < e.measured) next = std::min(next, e.measured);
     if (e.stop > s) next = std::min(next, e.stop);
     stepper_->steps(w_, s_, next - s);
 
@@ -262,7 +262,7 @@ void Simulation::finish(const RunOptions& o, const Events& e, Loop& l) {
       out_.compressed_pos.push_back(w_.d.x[i]);
       out_.compressed_pos.push_back(w_.d.y[i]);
     }
-  const RunInfo info{git_revision(), s_.phases};
+  const RunInfo info{git_revision(), s_.phases, s_.measured};
   check_finite_output(out_);
   write_h5md(o.out_path, w_, out_, info);
   remove_checkpoint(o.out_path);

@@ -59,7 +59,7 @@ class Simulation {
   // The steps at which the time loop acts, from the schedule, the config and the options.
   struct Events {
     long end = 0;         // the last step
-    long shear = 0;       // the first step of the phase kShear
+    long measured = 0;    // the first step of the schedule's measured phase
     long obs_every = 1, ckpt_every = 1;
     long stop = -1;       // RunOptions::stop_at as a step, or -1
     std::vector<long> snaps;

@@ -136,18 +136,18 @@ class StepperImpl final : public Stepper {
 };
 
 // Two force passes over one integrator: the preparation law (protocol.preparation_tangential_law)
-// until the shear starts, the run's law from then on. The time loop already ends its batches at
-// the start of shear; steps() splits a batch that would cross it all the same.
+// until the measured phase (shear) starts, the run's law from then on. The time loop already
+// ends its batches at that start; steps() splits a batch that would cross it all the same.
 class PhasedStepper final : public Stepper {
  public:
   PhasedStepper(std::unique_ptr<Stepper> prep, std::unique_ptr<Stepper> main)
       : prep_(std::move(prep)), main_(std::move(main)) {}
   void init(World& w, const Schedule& s) override { at(w, s).init(w, s); }
   void steps(World& w, const Schedule& s, long n) override {
-    const long to_shear = shear_step(w, s) - w.step;
-    if (to_shear > 0 && to_shear < n) {
-      prep_->steps(w, s, to_shear);
-      n -= to_shear;
+    const long to_measured = measured_step(w, s) - w.step;
+    if (to_measured > 0 && to_measured < n) {
+      prep_->steps(w, s, to_measured);
+      n -= to_measured;
     }
     at(w, s).steps(w, s, n);
   }
@@ -163,8 +163,8 @@ class PhasedStepper final : public Stepper {
   void restore_integrator(const std::vector<double>& s) override { main_->restore_integrator(s); }
 
  private:
-  static long shear_step(const World& w, const Schedule& s) { return std::lround(s.start_of(kShear) / w.dt); }
-  Stepper& at(const World& w, const Schedule& s) { return w.step < shear_step(w, s) ? *prep_ : *main_; }
+  static long measured_step(const World& w, const Schedule& s) { return std::lround(s.measured_start() / w.dt); }
+  Stepper& at(const World& w, const Schedule& s) { return w.step < measured_step(w, s) ? *prep_ : *main_; }
   std::unique_ptr<Stepper> prep_, main_;
   Stepper* active_ = nullptr;
 };

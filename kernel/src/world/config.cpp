@@ -6,6 +6,12 @@
 
 namespace shearcell {
 
+double Config::scene_number(const std::string& path) const {
+  const auto it = scene_numbers.find(path);
+  if (it == scene_numbers.end()) throw std::logic_error("the scene reads " + path + ", a key the table did not give it");
+  return it->second;
+}
+
 double small_diameter(const Config& c) { return c.species.front().diameter; }
 
 LawChoice preparation_laws(const Config& c) {

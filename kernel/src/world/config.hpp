@@ -3,6 +3,7 @@
 // key-by-key reference is docs/config.md.
 #pragma once
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -82,6 +83,9 @@ struct Config {
   std::string author = "shearcell";
 
   std::vector<ParticleSpec> particles;
+  // The chosen scene's own keys (world/scene.hpp, SceneKey) by full path, "cooling.time".
+  std::map<std::string, double> scene_numbers;
+  double scene_number(const std::string& path) const;  // throws std::logic_error if not read
 
   // Derived, for metadata.
   nlohmann::json derived;

@@ -38,6 +38,8 @@ void Schedule::check() const {
     t = p.end;
   }
   if (t != end) fail("the last phase does not end with the run");
+  if (std::none_of(phases.begin(), phases.end(), [&](const Phase& p) { return p.name == measured; }))
+    fail("the measured phase \"" + measured + "\" is not one of its phases");
 }
 
 const Scene& scene_of(const Config& c) {
@@ -68,6 +70,16 @@ void set_mass(World& w, std::size_t i, double mass) {
   d.inv_mass[i] = 1.0 / mass;
   d.inv_inertia[i] = 2.0 / (mass * d.radius[i] * d.radius[i]);  // flat disk: I = m a^2 / 2
   d.weight[i] = mass * w.cfg.gravity;
+}
+
+void resolve_shear_time(Config& c) {
+  const double w = std::max(std::abs(c.inner.omega), std::abs(c.outer.omega));
+  if (c.shear_time == 0) {
+    if (w == 0) throw ConfigError("protocol.shear_time: missing value: no ring rotates, so revolutions are undefined");
+    c.shear_time = c.shear_revolutions * 2 * M_PI / w;
+  } else {
+    c.shear_revolutions = w > 0 ? c.shear_time * w / (2 * M_PI) : 0;
+  }
 }
 
 bool ring_moving(const Ring& r) { return r.omega != 0 || r.radial_speed != 0; }

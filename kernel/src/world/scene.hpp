@@ -4,17 +4,21 @@
 // listed in world/scenes.hpp; the `scene` key picks one.
 //
 // A scene's schedule lists its phases by name, in time order and contiguous from t = 0 to the
-// end of the run (couette: compression, relaxation, shear; particles: shear). The shared code
-// knows one name, kShear: snapshot times count from its start, the preparation's contact law
-// holds before it, and the progress line and the run file (/scene/phases) name every phase.
+// end of the run (couette: compression, relaxation, shear; particles: shear), and names the
+// one that is measured (Schedule::measured, kShear unless the scene says otherwise). The
+// shared code knows no phase by name: snapshot times count from the measured phase's start,
+// the preparation's contact law holds before it, and the progress line and the run file
+// (/scene/phases, @measured) name every phase.
 //
 // Adding a scene: a class deriving from Scene (its own .hpp/.cpp), an entry in world/scenes.hpp,
-// a schedule() whose phases include one named kShear (they may be of zero length, never
-// overlap, and have distinct names: Schedule::check), a test; keys only it reads go into the key table with
-// .scene("name").
+// a schedule() whose phases may be of zero length, never overlap, have distinct names and
+// include the measured one (Schedule::check), and a test. Keys only it reads it declares
+// itself (SceneKey below); the key table splices them in as <name>.<key>, tagged with it.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <string_view>
 #include <vector>
 
@@ -22,7 +26,7 @@
 
 namespace shearcell {
 
-// The phase every scene that shears names, and whose start the time loop reads.
+// The phase of a scene that shears: the measured one unless a scene names another.
 inline constexpr const char* kShear = "shear";
 
 // One phase of a run: simulated times in s, start <= end.
@@ -35,15 +39,47 @@ struct Schedule {
   std::vector<Phase> phases;  // in time order, contiguous, from t = 0 to `end`
   double end = 0;             // simulated time at which the run ends
   double extent = 0;          // half side of a square centred on the axis that holds every particle
+  std::string measured = kShear;  // the phase snapshot times count from (output.snapshots.*)
 
   // The phase named `name`; throws std::logic_error listing the phases when there is none.
   const Phase& phase(std::string_view name) const;
   double start_of(std::string_view name) const { return phase(name).start; }
+  double measured_start() const { return start_of(measured); }
   // The phase time t falls in: the first whose end lies beyond t, the last from its end on.
   const Phase& phase_at(double t) const;
   // Throws std::logic_error when the phases are not as above (a scene's bug).
   void check() const;
 };
+
+// A number a scene owns, read as the key <scene name>.<key> (only with that scene) into
+// Config::scene_numbers: its unit (SI, ASCII), default, lower bound and meaning. A scene
+// declares them as `static constexpr std::array<SceneKey, n> keys` and reads them with
+// Config::scene_number("<name>.<key>").
+struct SceneKey {
+  const char* key;
+  const char* unit;
+  double def;
+  double lo;
+  bool lo_open;  // lo < x (true) or lo <= x (false)
+  const char* doc;
+};
+
+namespace scene_detail {
+template <class S, class = void>
+struct has_keys : std::false_type {};
+template <class S>
+struct has_keys<S, std::void_t<decltype(S::keys)>> : std::true_type {};
+}  // namespace scene_detail
+
+// S's own keys, as an array (empty if it declares none).
+template <class S>
+constexpr auto scene_keys() {
+  if constexpr (scene_detail::has_keys<S>::value) {
+    return S::keys;
+  } else {
+    return std::array<SceneKey, 0>{};
+  }
+}
 
 // A kind of contact the scene can form, for the checks of every pair (t_c/dt, damping).
 struct ContactPair {
@@ -103,6 +139,10 @@ void finish_world(World& w, const Schedule& s, double outer_radius);
 // `bumps` (the wall's reduced mass; checked, not reported). With `present`, a pair sets dt
 // when its species have the disks for it (count > 0; two of them for a pair of one species).
 std::vector<ContactPair> species_pairs(const Config& c, bool bumps, bool present);
+// protocol.shear_time from protocol.shear_revolutions of the faster ring when not given, or the
+// revolutions from the time (throws ConfigError naming protocol.shear_time when no ring turns
+// and no time is given). For the scenes that shear, from their derive().
+void resolve_shear_time(Config& c);
 // Reduced mass of a and b (b = 0: infinitely heavy).
 inline double reduced(double a, double b) { return b == 0 ? a : a * b / (a + b); }
 }  // namespace scene_detail

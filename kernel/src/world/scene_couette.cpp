@@ -163,6 +163,7 @@ void CouetteScene::check(const Config& c) const {
 }
 
 void CouetteScene::derive(Config& c) const {
+  resolve_shear_time(c);
   const double annulus = M_PI * (c.outer.radius * c.outer.radius - c.inner.radius * c.inner.radius);
   double area = 0;
   std::int64_t count = 0;

@@ -15,7 +15,10 @@ void ParticlesScene::check(const Config& c) const {
       throw ConfigError("particles[" + std::to_string(i) + "].species: no such species");
 }
 
-void ParticlesScene::derive(Config& c) const { c.derived["n_disks"] = c.particles.size(); }
+void ParticlesScene::derive(Config& c) const {
+  resolve_shear_time(c);
+  c.derived["n_disks"] = c.particles.size();
+}
 
 // The species pairs (reported, as for couette, but no disk need have a species' mass), and
 // every pair of the listed disks by distinct mass, with the rings and their bumps when
