@@ -9,7 +9,7 @@ figure least disturbed by a shared machine). Build the other revision in a workt
   git worktree add /tmp/base main && cmake -S /tmp/base -B /tmp/base/build -DCMAKE_BUILD_TYPE=Release \\
       && cmake --build /tmp/base/build -j2 --target shearcell
   /usr/bin/python3 bench/versus.py /tmp/base/build/bin/shearcell build/bin/shearcell \\
-      [--case sheared,springs] [--rounds 3] [--repeat 2] [--cpu 1] [--json out.json]
+      [--case sheared,tangential-spring] [--rounds 3] [--repeat 2] [--cpu 1] [--json out.json]
 """
 import argparse
 import json
@@ -61,7 +61,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("a", help="the baseline binary")
     ap.add_argument("b", help="the binary under test")
-    ap.add_argument("--case", default="sheared,springs")
+    ap.add_argument("--case", default="sheared,tangential-spring")
     ap.add_argument("--rounds", type=int, default=3, help="alternations of A and B")
     ap.add_argument("--repeat", type=int, default=2, help="rounds within one bench call")
     ap.add_argument("--cpu", type=int, default=1)

@@ -37,9 +37,16 @@ def table(stdout):
 def test_list_names_every_case():
     r = subprocess.run([str(KERNEL), "bench", "--list"], capture_output=True, text=True, check=True)
     names = [l.split()[0] for l in r.stdout.splitlines()]
-    for n in ("sheared", "rest", "springs", "no-bottom-friction", "smooth-walls", "snapshots", "contacts",
+    for n in ("sheared", "rest", "no-bottom-friction", "smooth-walls", "snapshots", "contacts",
               "particles", "lammps-model", "two-threads"):
         assert n in names
+    # a case per tangential and damping law but the reference's, named from the kernel's lists
+    schema = json.loads(subprocess.run([str(KERNEL), "schema", "--json"], capture_output=True, text=True,
+                                       check=True).stdout)
+    contact = schema["properties"]["contact"]["properties"]
+    for key, prefix in (("tangential_law", "tangential"), ("normal_law", "normal")):
+        laws = set(contact[key]["enum"]) - {contact[key]["default"]}
+        assert laws and {n[len(prefix) + 1:] for n in names if n.startswith(prefix + "-")} == laws, key
 
 
 def test_cases_on_one_state(tmp_path):
@@ -55,7 +62,7 @@ def test_cases_on_one_state(tmp_path):
     assert ref > 2.0  # a sheared packing, not a gas
     # The same state: the cases that keep the disks where they are keep their contacts (the
     # smooth rings stand where the bumps stood; the particles scene keeps the rings).
-    for name in ("springs", "no-bottom-friction", "smooth-walls", "snapshots", "contacts", "particles", "lammps-model",
+    for name in ("tangential-spring", "no-bottom-friction", "smooth-walls", "snapshots", "contacts", "particles", "lammps-model",
                  "two-threads"):
         assert abs(rows[name]["contacts"] - ref) < 0.25 * ref, name
     # Without rings nothing holds the packing: it comes apart.

@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "io/config.hpp"
+#include "io/keys.hpp"
+#include "model/laws/laws.hpp"
 #include "io/lammps_export.hpp"
 #include "run/simulation.hpp"
 #include "run/transplant.hpp"
@@ -42,8 +44,19 @@ const std::vector<BenchCase>& bench_cases() {
       b->own_state = true;
       b->warm = 50.0;
     }
-    add("springs", "tangential springs (Eq. 5-6, history per contact, alpha 0.5)",
-        {{"contact", {{"tangential_law", "spring"}}}});
+    // One case per law of the tangential and damping lists other than the reference's, from the
+    // lists themselves, so that a new law has its case: "tangential-spring", "normal-clamp".
+    // The elastic laws are not among them: another elastic law's k_n is another quantity (its
+    // unit differs), so Table II's value would not make the same cell.
+    auto law_cases = [&](auto list, const char* key, const char* prefix) {
+      const std::string reference = config_key(std::string("contact.") + key).value.get<std::string>();
+      for (const auto& [name, doc] : names_of(list))
+        if (name != reference)
+          add(std::string(prefix) + "-" + name, "contact." + std::string(key) + " " + name + ": " + doc,
+              {{"contact", {{key, name}}}});
+    };
+    law_cases(TangentialLaws{}, "tangential_law", "tangential");
+    law_cases(DampingLaws{}, "normal_law", "normal");
     {
       // Thread CPU time would add up both threads' time; what a second core buys is time.
       BenchCase* b = add("two-threads", "the reference on two threads in one run (numerics.threads = 2), timed by "
@@ -51,9 +64,6 @@ const std::vector<BenchCase>& bench_cases() {
                          {{"numerics", {{"threads", 2}}}});
       b->wall_time = true;
     }
-    add("coulomb", "Eq. 3 friction (no regularisation)", {{"contact", {{"tangential_law", "coulomb"}}}});
-    add("frictionless", "no tangential force", {{"contact", {{"tangential_law", "none"}}}});
-    add("clamp", "normal law 'clamp' (f_n >= 0) instead of 'paper'", {{"contact", {{"normal_law", "clamp"}}}});
     add("no-bottom-friction", "mu_bottom = 0 (Eq. 7 not evaluated)", {{"bottom_friction", {{"mu", 0.0}}}});
     {
       // The smooth rings stand where the bumps' tips stood, so that the packing keeps its
