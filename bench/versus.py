@@ -10,6 +10,9 @@ figure least disturbed by a shared machine). Build the other revision in a workt
       && cmake --build /tmp/base/build -j2 --target shearcell
   /usr/bin/python3 bench/versus.py /tmp/base/build/bin/shearcell build/bin/shearcell \\
       [--case sheared,tangential-spring] [--rounds 3] [--repeat 2] [--cpu 1] [--json out.json]
+
+A case the two binaries name differently is given as A_NAME=B_NAME (springs=tangential-spring)
+and reported under B's name.
 """
 import argparse
 import json
@@ -47,13 +50,21 @@ def run_once(binary, cases, repeat, cpu):
     return table(r.stdout)
 
 
-def compare(rounds_a, rounds_b):
-    """Per case: the minimum of each binary over its rounds and the ratio B/A."""
+def case_names(spec):
+    """(A's names, B's names) of a --case list whose entries are NAME or A_NAME=B_NAME."""
+    pairs = [c.split("=", 1) if "=" in c else [c, c] for c in spec.split(",") if c]
+    return [a for a, _ in pairs], [b for _, b in pairs]
+
+
+def compare(rounds_a, rounds_b, names_a=None, names_b=None):
+    """Per case (B's name): the minimum of each binary over its rounds and the ratio B/A."""
+    names_a = names_a or list(rounds_a[0])
+    names_b = names_b or names_a
     out = {}
-    for case in rounds_a[0]:
-        a = min(r[case] for r in rounds_a)
-        b = min(r[case] for r in rounds_b)
-        out[case] = {"a_ns": a, "b_ns": b, "ratio": b / a}
+    for ca, cb in zip(names_a, names_b):
+        a = min(r[ca] for r in rounds_a)
+        b = min(r[cb] for r in rounds_b)
+        out[cb] = {"a_ns": a, "b_ns": b, "ratio": b / a}
     return out
 
 
@@ -67,11 +78,12 @@ def main(argv=None):
     ap.add_argument("--cpu", type=int, default=1)
     ap.add_argument("--json")
     args = ap.parse_args(argv)
+    names_a, names_b = case_names(args.case)
     ra, rb = [], []
     for _ in range(args.rounds):
-        ra.append(run_once(args.a, args.case, args.repeat, args.cpu))
-        rb.append(run_once(args.b, args.case, args.repeat, args.cpu))
-    result = compare(ra, rb)
+        ra.append(run_once(args.a, ",".join(names_a), args.repeat, args.cpu))
+        rb.append(run_once(args.b, ",".join(names_b), args.repeat, args.cpu))
+    result = compare(ra, rb, names_a, names_b)
     with open("/proc/loadavg") as f:
         load = f.read().split()[0]
     print(f"# {cpu_model()}, pinned to cpu {args.cpu}, {args.rounds} x (A, B), load {load} at the end")

@@ -114,3 +114,7 @@ def test_versus_reads_the_bench_table_and_takes_each_binarys_minimum():
     r = versus.compare([{"sheared": 10.0}, {"sheared": 9.0}], [{"sheared": 9.9}, {"sheared": 12.0}])
     assert r["sheared"]["a_ns"] == 9.0 and r["sheared"]["b_ns"] == 9.9
     assert abs(r["sheared"]["ratio"] - 1.1) < 1e-12
+    # a case the two kernels name differently, reported under B's name
+    assert versus.case_names("sheared,springs=tangential-spring") == (["sheared", "springs"], ["sheared", "tangential-spring"])
+    r = versus.compare([{"springs": 12.0}], [{"tangential-spring": 11.0}], ["springs"], ["tangential-spring"])
+    assert list(r) == ["tangential-spring"] and abs(r["tangential-spring"]["ratio"] - 11 / 12) < 1e-12
