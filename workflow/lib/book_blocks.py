@@ -42,7 +42,11 @@ def claims_line(c):
     k = c["claims"]
     line = (f"{k['reproduced']} of {k['total']} claims reproduced (every check PASS), {k['not reproduced']} "
             f"not reproduced (a check FAILs), {k['undecided']} undecided")
-    return line + (f", {k['not computable']} not computable" if k.get("not computable") else "")
+    line += f", {k['not computable']} not computable" if k.get("not computable") else ""
+    if "robust" in k:
+        line += (f"; {k['robust']} of them reproduced robustly (every check PASS under every alternative of its "
+                 "chosen freedoms)")
+    return line
 
 
 def main_job_line(m):
@@ -105,12 +109,14 @@ def tradeoff_appendix(n):
 
 
 def _checks_table(c):
-    lines = ["| id | claim | figure | paper | ours ± error | expected (tolerance) | verdict | seeds | reason / detail |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    robust = any("robustness" in r for r in c["rows"])
+    lines = ["| id | claim | figure | paper | ours ± error | expected (tolerance) | verdict | seeds | "
+             + ("robustness | " if robust else "") + "reason / detail |",
+             "|---|---|---|---|---|---|---|---|" + ("---|" if robust else "") + "---|"]
     for r in c["rows"]:
-        lines.append("| " + " | ".join(_cell(v) for v in (
-            r["id"], r["claim"], r["figure"], r["paper"], r["ours"] or "—", r["expected"] or "—",
-            f"**{r['verdict']}**", r["seeds"], r["detail"])) + " |")
+        cells = [r["id"], r["claim"], r["figure"], r["paper"], r["ours"] or "—", r["expected"] or "—",
+                 f"**{r['verdict']}**", r["seeds"]] + ([r.get("robustness", "—")] if robust else []) + [r["detail"]]
+        lines.append("| " + " | ".join(_cell(v) for v in cells) + " |")
     return lines
 
 
@@ -198,9 +204,20 @@ def jamming_scan(n, root=None):
     return jamming_report.markdown(summary, summary["criterion"])
 
 
+def verdicts_cost(n, root=None):
+    """The README's verdicts-against-cost table: paper_checks.cost of full runs, kept in
+    docs/data/verdicts_cost.json (its own runs, as the jamming scan's)."""
+    from paper_checks import cost
+
+    root = Path(root) if root else Path(__file__).resolve().parent.parent.parent
+    doc = json.loads((root / "docs" / "data" / "verdicts_cost.json").read_text())
+    return cost.markdown(doc)
+
+
 BLOCKS = {
     "headline": headline,
     "jamming-scan": jamming_scan,
+    "verdicts-cost": verdicts_cost,
     "stability-appendix": stability_appendix,
     "tradeoff-appendix": tradeoff_appendix,
 }

@@ -47,6 +47,13 @@ def _seeds(r):
     return "—" if r.get("verdict") == "NOT COMPUTABLE" else seeds_cell(r)
 
 
+def _robustness(r):
+    """The row's robustness (the checks table's column and whether the verdict is robust), when
+    the checker judged the alternatives."""
+    from paper_checks.robustness import cell
+    return {"robustness": cell(r), "robust": r["robust"]} if "robust" in r else {}
+
+
 def checks_numbers(doc):
     """The verdicts and claims of results/checks.json, and one row per check for the table."""
     summary = doc["summary"]
@@ -55,11 +62,13 @@ def checks_numbers(doc):
     return {
         "verdicts": {v: summary.get(v, 0) for v in VERDICTS},
         "total": summary["total"],
-        "claims": {**by_status, "total": len(claims)},
+        "claims": {**by_status, "total": len(claims),
+                   **({"robust": sum(1 for c in claims if c["robust"])}
+                      if claims and all(c.get("robust") is not None for c in claims) else {})},
         "claim_rows": claims,
         "rows": [{"id": r["id"], "claim": r["claim"], "figure": r.get("figure"), "paper": r.get("paper"),
                   "ours": r.get("ours"), "expected": r.get("expected"), "verdict": r["verdict"],
-                  "seeds": _seeds(r), "detail": _detail(r)} for r in doc["claims"]],
+                  "seeds": _seeds(r), "detail": _detail(r), **_robustness(r)} for r in doc["claims"]],
     }
 
 
