@@ -30,3 +30,13 @@ def test_without_alternatives_the_book_says_nothing_of_robustness():
     assert "robust" not in c["claims"]
     assert "robustly" not in book_blocks.claims_line(c)
     assert "robustness" not in book_blocks._checks_table(c)[0]
+
+
+def test_fails_page_lists_every_check_that_does_not_pass_with_its_robustness():
+    doc = _doc(robust=True)
+    doc["claims"][1].update(verdict="FAIL")
+    doc["claim_summary"][1].update(status="not reproduced", robust=False)
+    n = {"checks": numbers.checks_numbers(doc), "source": {"profile": "paper", "revision": "abc1234"}}
+    text = book_blocks.not_passing(n)
+    assert "`b_check`" in text and "**FAIL**" in text
+    assert "`a_check`" not in text  # it PASSes

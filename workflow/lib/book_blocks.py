@@ -196,6 +196,20 @@ def results_page(n):
     return "\n".join(out) + "\n"
 
 
+def not_passing(n):
+    """docs/fails.md's table of the recorded run: every check that does not PASS, with its value,
+    seeds and robustness under the rules (the alternatives of its chosen freedoms)."""
+    c = n["checks"]
+    lines = [f"The recorded run ({provenance(n)}): {claims_line(c)}.", "",
+             "| check | claim | verdict | ours ± error | seeds | robustness |", "|---|---|---|---|---|---|"]
+    for r in c["rows"]:
+        if r["verdict"] != "PASS":
+            lines.append("| " + " | ".join(_cell(v) for v in (
+                f"`{r['id']}`", r["claim"], f"**{r['verdict']}**", r["ours"] or "—", r["seeds"],
+                r.get("robustness", "—"))) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def jamming_scan(n, root=None):
     """docs/jammed.md's table: the jamming scan kept in docs/data/jamming.json (its own run, not
     the recorded workflow run of numbers.json), as its target renders it."""
@@ -206,7 +220,7 @@ def jamming_scan(n, root=None):
 
 def verdicts_cost(n, root=None):
     """The README's verdicts-against-cost table: paper_checks.cost of full runs, kept in
-    docs/data/verdicts_cost.json (its own runs, as the jamming scan's)."""
+    docs/data/ as verdicts_cost.json (its own runs, as the jamming scan's)."""
     from paper_checks import cost
 
     root = Path(root) if root else Path(__file__).resolve().parent.parent.parent
@@ -217,6 +231,7 @@ def verdicts_cost(n, root=None):
 BLOCKS = {
     "headline": headline,
     "jamming-scan": jamming_scan,
+    "not-passing": not_passing,
     "verdicts-cost": verdicts_cost,
     "stability-appendix": stability_appendix,
     "tradeoff-appendix": tradeoff_appendix,
