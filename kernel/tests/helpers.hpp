@@ -31,6 +31,16 @@ inline nlohmann::json spring_cell(int threads = 1) {
                       {"progress_interval", 1e6}}}};
 }
 
+// The ConfigError parse_config throws for j ("" when it parses).
+inline std::string error_of(const nlohmann::json& j) {
+  try {
+    parse_config(j);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 inline nlohmann::json particles_config(const std::vector<Disk>& disks, nlohmann::json contact, double time) {
   nlohmann::json ps = nlohmann::json::array();
   for (const Disk& d : disks)

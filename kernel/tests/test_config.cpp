@@ -7,21 +7,14 @@
 #include <fstream>
 #include <sys/wait.h>
 
+#include "helpers.hpp"
 #include "io/config.hpp"
 
 using namespace shearcell;
 using nlohmann::json;
+using shearcell::testing::error_of;
 
 namespace {
-
-std::string error_of(const json& j) {
-  try {
-    parse_config(j);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 void expect_error(const json& j, const std::string& key, const std::string& reason) {
   const std::string m = error_of(j);

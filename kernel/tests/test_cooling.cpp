@@ -29,15 +29,6 @@ json gas(int n, double R, json contact, json cooling) {
           {"output", {{"snapshots", {{"count", 0}}}, {"progress_interval", 1e6}}}};
 }
 
-std::string error_of(const json& j) {
-  try {
-    parse_config(j);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 TEST(Cooling, OnePhaseNamedCoolingIsTheMeasuredOne) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <iterator>
 
+#include "helpers.hpp"
 #include "io/config.hpp"
 #include "io/keys.hpp"
 #include "numerics/integrators.hpp"
@@ -17,6 +18,7 @@
 
 using namespace shearcell;
 using nlohmann::json;
+using shearcell::testing::error_of;
 
 namespace {
 
@@ -37,15 +39,6 @@ std::string first_difference(const std::string& a, const std::string& b) {
     return s.substr(start, s.find('\n', start) - start);
   };
   return "line " + std::to_string(line) + ": file has\n  " + line_at(a) + "\nthe table gives\n  " + line_at(b);
-}
-
-std::string error_of(const json& j) {
-  try {
-    parse_config(j);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 const json* at_path(const json& j, const std::string& path) {

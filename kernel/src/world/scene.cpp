@@ -72,6 +72,19 @@ void set_mass(World& w, std::size_t i, double mass) {
   d.weight[i] = mass * w.cfg.gravity;
 }
 
+std::vector<int> shuffled_species(const Config& c, std::mt19937_64& rng) {
+  std::vector<int> labels;
+  for (std::size_t k = 0; k < c.species.size(); ++k) labels.insert(labels.end(), c.species[k].count, static_cast<int>(k));
+  for (std::size_t i = labels.size(); i > 1; --i) {
+    const auto j = static_cast<std::size_t>(uniform(rng()) * static_cast<double>(i));
+    std::swap(labels[i - 1], labels[std::min(j, i - 1)]);
+  }
+  return labels;
+}
+
+double inner_bump_reach(const Config& c) { return c.inner.bump_radius > 0 ? c.inner.bump_radius + c.inner.bump_offset : 0; }
+double outer_bump_reach(const Config& c) { return c.outer.bump_radius > 0 ? c.outer.bump_radius - c.outer.bump_offset : 0; }
+
 void resolve_shear_time(Config& c) {
   const double w = std::max(std::abs(c.inner.omega), std::abs(c.outer.omega));
   if (c.shear_time == 0) {

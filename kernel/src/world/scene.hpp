@@ -17,6 +17,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <type_traits>
 #include <string_view>
@@ -139,6 +140,12 @@ void finish_world(World& w, const Schedule& s, double outer_radius);
 // `bumps` (the wall's reduced mass; checked, not reported). With `present`, a pair sets dt
 // when its species have the disks for it (count > 0; two of them for a pair of one species).
 std::vector<ContactPair> species_pairs(const Config& c, bool bumps, bool present);
+// Every disk's species index (species[k].count of each k), in an order drawn from rng: a
+// Fisher-Yates shuffle with the portable uniform, so a seed gives the same cell everywhere.
+std::vector<int> shuffled_species(const Config& c, std::mt19937_64& rng);
+// How far a ring's bumps reach into the gap beyond its radius (0 for a smooth ring).
+double inner_bump_reach(const Config& c);
+double outer_bump_reach(const Config& c);
 // protocol.shear_time from protocol.shear_revolutions of the faster ring when not given, or the
 // revolutions from the time (throws ConfigError naming protocol.shear_time when no ring turns
 // and no time is given). For the scenes that shear, from their derive().

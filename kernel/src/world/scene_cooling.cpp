@@ -15,10 +15,6 @@ namespace {
 
 using namespace scene_detail;
 
-// How far each ring's bumps reach into the gap.
-double inner_reach(const Config& c) { return c.inner.bump_radius > 0 ? c.inner.bump_radius + c.inner.bump_offset : 0; }
-double outer_reach(const Config& c) { return c.outer.bump_radius > 0 ? c.outer.bump_radius - c.outer.bump_offset : 0; }
-
 // Attempts per disk before the placement gives up (a gas below kMaxPhi needs a few).
 constexpr long kMaxAttempts = 1000000;
 
@@ -54,7 +50,7 @@ void CoolingScene::check(const Config& c) const {
   if (!c.walls_enabled) throw ConfigError("walls.enabled: the cooling scene holds its gas between the rings");
   double dmax = 0;
   for (const auto& sp : c.species) dmax = std::max(dmax, sp.diameter);
-  const double gap = c.outer.radius - c.inner.radius - inner_reach(c) - outer_reach(c);
+  const double gap = c.outer.radius - c.inner.radius - inner_bump_reach(c) - outer_bump_reach(c);
   if (gap < dmax)
     throw ConfigError("walls.outer.radius: the rings and their bumps leave " + number_text(gap) +
                       " m between them, less than the largest diameter (" + number_text(dmax) + " m)");
@@ -72,7 +68,7 @@ void CoolingScene::derive(Config& c) const {
     throw ConfigError("species: " + std::to_string(count) + " disks in all, more than " + number_text(kMaxDisks));
   const double phi = area / (M_PI * (c.outer.radius * c.outer.radius - c.inner.radius * c.inner.radius));
   // what the placement fills: the annulus less the bumps' reach
-  const double r0 = c.inner.radius + inner_reach(c), r1 = c.outer.radius - outer_reach(c);
+  const double r0 = c.inner.radius + inner_bump_reach(c), r1 = c.outer.radius - outer_bump_reach(c);
   const double phi_free = area / (M_PI * (r1 * r1 - r0 * r0));
   if (phi_free > kMaxPhi)
     throw ConfigError("species: the disks would cover " + number_text(phi_free) + " of the annulus clear of the bumps, more than " +
@@ -101,12 +97,7 @@ Schedule CoolingScene::schedule(const Config& c) const {
 Schedule CoolingScene::build(World& w) const {
   const Config& c = w.cfg;
   std::mt19937_64 rng(c.seed);
-  std::vector<int> labels;
-  for (std::size_t k = 0; k < c.species.size(); ++k) labels.insert(labels.end(), c.species[k].count, static_cast<int>(k));
-  for (std::size_t i = labels.size(); i > 1; --i) {  // Fisher-Yates with the portable uniform
-    const auto j = static_cast<std::size_t>(uniform(rng()) * static_cast<double>(i));
-    std::swap(labels[i - 1], labels[std::min(j, i - 1)]);
-  }
+  const std::vector<int> labels = shuffled_species(c, rng);
   double dmax = 0;
   for (const auto& sp : c.species) dmax = std::max(dmax, sp.diameter);
   PlacementGrid grid(dmax);
@@ -115,7 +106,7 @@ Schedule CoolingScene::build(World& w) const {
   for (std::size_t i = 0; i < labels.size(); ++i) {
     const int sp = labels[i];
     const double a = c.species[sp].diameter / 2;
-    const double r0 = c.inner.radius + inner_reach(c) + a, r1 = c.outer.radius - outer_reach(c) - a;
+    const double r0 = c.inner.radius + inner_bump_reach(c) + a, r1 = c.outer.radius - outer_bump_reach(c) - a;
     // uniform in area between r0 and r1
     for (long attempt = 0;; ++attempt) {
       if (attempt == kMaxAttempts)

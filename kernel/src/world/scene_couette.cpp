@@ -153,8 +153,7 @@ void CouetteScene::check(const Config& c) const {
   // the rings' bumps must leave room for a disk between them
   double dmax = 0;
   for (const auto& sp : c.species) dmax = std::max(dmax, sp.diameter);
-  const double inner_reach = c.inner.bump_radius > 0 ? c.inner.bump_radius + c.inner.bump_offset : 0;
-  const double outer_reach = c.outer.bump_radius > 0 ? c.outer.bump_radius - c.outer.bump_offset : 0;
+  const double inner_reach = inner_bump_reach(c), outer_reach = outer_bump_reach(c);
   const double gap = c.outer.radius - c.inner.radius - inner_reach - outer_reach;
   if (gap < dmax)
     throw ConfigError(std::string(inner_reach >= outer_reach ? "walls.inner.bump_radius" : "walls.outer.bump_radius") +
@@ -222,12 +221,7 @@ Schedule CouetteScene::build(World& w) const {
   const Config& c = w.cfg;
   Schedule s;
   std::mt19937_64 rng(c.seed);
-  std::vector<int> labels;
-  for (std::size_t k = 0; k < c.species.size(); ++k) labels.insert(labels.end(), c.species[k].count, static_cast<int>(k));
-  for (std::size_t i = labels.size(); i > 1; --i) {  // Fisher-Yates with the portable uniform
-    const auto j = static_cast<std::size_t>(uniform(rng()) * static_cast<double>(i));
-    std::swap(labels[i - 1], labels[std::min(j, i - 1)]);
-  }
+  const std::vector<int> labels = shuffled_species(c, rng);
   const double a = c.lattice_spacing;
   Fill fill = fill_of(c, labels.size(), true);
   const double rfill = fill.radius;
