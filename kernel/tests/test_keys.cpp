@@ -307,16 +307,19 @@ TEST(Keys, UnknownKeysAreNamedFirst) {
 // The keys that pick a law, an integrator or a scene offer exactly the types of their lists,
 // in order, with each type's name and doc (the list is the one place to add one).
 TEST(Keys, ChoicesOfLawsIntegratorsAndScenesAreTheirLists) {
-  auto expect_list = [](const std::string& key, const std::vector<std::pair<std::string, std::string>>& list) {
+  std::map<std::string, json> minimal;  // each scene's own smallest valid config
+  for_each_type(Scenes{}, [&](auto tag) {
+    using S = typename decltype(tag)::type;
+    minimal[S::name] = json::parse(S::minimal_config);
+  });
+  auto expect_list = [&](const std::string& key, const std::vector<std::pair<std::string, std::string>>& list) {
     const Key& k = config_key(key);
     ASSERT_EQ(k.choices.size(), list.size()) << key;
     for (std::size_t i = 0; i < list.size(); ++i) {
       EXPECT_EQ(k.choices[i].name, list[i].first) << key;
       EXPECT_EQ(k.choices[i].doc, list[i].second) << key;
       // and choosing it selects that index
-      json j = with(key, list[i].first);
-      if (list[i].first == "particles") j["particles"] = json::array({{{"position", {0.0, 0.0}}, {"radius", 0.00371}}});
-      if (list[i].first == "cooling") j["species"] = {{{"count", 50}}, {{"count", 0}}};  // a gas
+      json j = with(key, list[i].first, key == "scene" ? minimal.at(list[i].first) : json::object());
       const Config c = parse_config(j);
       const std::size_t chosen = key == "numerics.integrator"  ? c.integrator
                                  : key == "contact.elastic_law" ? c.laws.elastic

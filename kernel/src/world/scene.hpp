@@ -14,6 +14,9 @@
 // a schedule() whose phases may be of zero length, never overlap, have distinct names and
 // include the measured one (Schedule::check), and a test. Keys only it reads it declares
 // itself (SceneKey below); the key table splices them in as <name>.<key>, tagged with it.
+// Besides `name` and `doc`, the class states `minimal_config`: the JSON of the fewest keys
+// besides `scene` that make a valid config of it ("{}" when the defaults do), from which the
+// tests build one run of every scene.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -15,6 +15,8 @@ class CoolingScene final : public Scene {
   static constexpr const char* name = "cooling";
   static constexpr const char* doc = "a granular gas cooling freely between the rings at rest (Haff's law)";
   static constexpr const char* kCooling = "cooling";
+  // Table II's 2911 disks would cover more than kMaxPhi: a gas of 50
+  static constexpr const char* minimal_config = R"({"species": [{"count": 50}, {"count": 0}]})";
   static constexpr std::array<SceneKey, 2> keys = {{
       {"speed", "m s-1", 0.1, 0.0, true,
        "each disk starts at this speed in a random direction; the centre-of-mass velocity is then removed"},

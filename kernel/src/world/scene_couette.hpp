@@ -13,6 +13,7 @@ class CouetteScene final : public Scene {
  public:
   static constexpr const char* name = "couette";
   static constexpr const char* doc = "the paper's Couette cell: lattice fill, compression, shear";
+  static constexpr const char* minimal_config = "{}";  // Table II's defaults are a couette cell
   static constexpr const char* kCompression = "compression";
   static constexpr const char* kRelaxation = "relaxation";
   bool walls_by_default() const override { return true; }

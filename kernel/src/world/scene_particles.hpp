@@ -10,6 +10,7 @@ class ParticlesScene final : public Scene {
  public:
   static constexpr const char* name = "particles";
   static constexpr const char* doc = "disks listed in `particles`; rings only with walls.enabled";
+  static constexpr const char* minimal_config = R"({"particles": [{"position": [0, 0], "radius": 0.00371}]})";
   bool walls_by_default() const override { return false; }
   double snapshot_start_default() const override { return 0.0; }
   void check(const Config& c) const override;
