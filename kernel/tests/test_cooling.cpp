@@ -60,7 +60,9 @@ TEST(Cooling, KeysBelongToTheScene) {
   const json base = gas(50, 0.2, json::object(), json::object());
   json omega = base;
   omega["walls"]["inner"]["omega"] = 1.0;
-  EXPECT_EQ(error_of(omega).rfind("walls.inner.omega: only allowed with scene `couette` or `particles`", 0), 0u) << error_of(omega);
+  // refused here, whichever scenes read it
+  EXPECT_EQ(error_of(omega).rfind("walls.inner.omega: only allowed with scene `couette`", 0), 0u) << error_of(omega);
+  EXPECT_EQ(error_of(omega).find("`cooling`"), std::string::npos) << error_of(omega);
   json shear = base;
   shear["protocol"] = {{"shear_time", 1.0}};
   EXPECT_EQ(error_of(shear).rfind("protocol.shear_time: only allowed with scene `couette` or `particles`", 0), 0u);

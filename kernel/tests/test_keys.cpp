@@ -286,7 +286,8 @@ TEST(Keys, CouetteKeysAreRefusedInAParticlesScene) {
                           "protocol.relax_time", "protocol.compression_steps", "protocol.compression_pause",
                           "protocol.rotate_in_preparation", "protocol.preparation_tangential_law"}) {
     const Key& k = config_key(key);
-    EXPECT_EQ(k.scenes, std::vector<std::string>{"couette"}) << key;
+    EXPECT_EQ(k.scenes.at(0), "couette") << key;  // and any scene that names it in its shared_keys
+    EXPECT_FALSE(k.allowed_in("particles")) << key;
     const json value = k.value.is_null() ? (k.type == KeyType::Choice ? json(k.choices[0].name) : json(0.5)) : k.value;
     const std::string m = error_of(with(key, value, particles));
     EXPECT_EQ(m.rfind(std::string(key) + ": only allowed with scene `couette`", 0), 0u) << m;

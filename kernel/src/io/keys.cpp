@@ -91,6 +91,21 @@ std::vector<Key> law_keys(List list, const std::string& choice) {
   return out;
 }
 
+// Each scene's shared_keys (world/scene.hpp) tagged with it as well. A name that is no key, or
+// a key every scene accepts already, is a scene's bug, refused when the table is built.
+void tag_shared_keys(std::vector<Key>& table) {
+  for_each_type(Scenes{}, [&](auto t) {
+    using S = typename decltype(t)::type;
+    for (const char* name : shearcell::scene_shared_keys<S>()) {
+      const auto k = std::find_if(table.begin(), table.end(), [&](const Key& key) { return key.path == name; });
+      if (k == table.end()) throw std::logic_error(std::string(S::name) + "::shared_keys: no key " + name);
+      if (k->scenes.empty())
+        throw std::logic_error(std::string(S::name) + "::shared_keys: " + name + " is allowed with every scene already");
+      if (!k->allowed_in(S::name)) k->scenes.emplace_back(S::name);
+    }
+  });
+}
+
 // The keys the scenes own (world/scene.hpp): a section <name> per scene that declares any, its
 // numbers under it, each allowed with that scene only; each default is the declaration's.
 std::vector<Key> scene_own_keys() {
@@ -365,6 +380,7 @@ std::vector<Key> make_table() {
   t.insert(t.end(), rest.begin(), rest.end());
   const std::vector<Key> scenes = scene_own_keys();
   t.insert(t.end(), scenes.begin(), scenes.end());
+  tag_shared_keys(t);
   return t;
 }
 

@@ -14,6 +14,10 @@
 // a schedule() whose phases may be of zero length, never overlap, have distinct names and
 // include the measured one (Schedule::check), and a test. Keys only it reads it declares
 // itself (SceneKey below); the key table splices them in as <name>.<key>, tagged with it.
+// A key of the shared table that is tagged with other scenes (a couette preparation key, a
+// ring's omega) and that the scene reads too it names in `static constexpr std::array<const
+// char*, n> shared_keys`; the key table adds the scene to each one's tags (a scene that reuses
+// another's preparation accepts its keys without a line in the table).
 // Besides `name` and `doc`, the class states `minimal_config`: the JSON of the fewest keys
 // besides `scene` that make a valid config of it ("{}" when the defaults do), from which the
 // tests build one run of every scene.
@@ -82,6 +86,23 @@ constexpr auto scene_keys() {
     return S::keys;
   } else {
     return std::array<SceneKey, 0>{};
+  }
+}
+
+namespace scene_detail {
+template <class S, class = void>
+struct has_shared_keys : std::false_type {};
+template <class S>
+struct has_shared_keys<S, std::void_t<decltype(S::shared_keys)>> : std::true_type {};
+}  // namespace scene_detail
+
+// The shared keys S reads besides the untagged ones (empty if it names none).
+template <class S>
+constexpr auto scene_shared_keys() {
+  if constexpr (scene_detail::has_shared_keys<S>::value) {
+    return S::shared_keys;
+  } else {
+    return std::array<const char*, 0>{};
   }
 }
 
