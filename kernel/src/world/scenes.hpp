@@ -3,10 +3,11 @@
 #include "base/type_list.hpp"
 #include "world/scene_cooling.hpp"
 #include "world/scene_couette.hpp"
+#include "world/scene_oscillating.hpp"
 #include "world/scene_particles.hpp"
 
 namespace shearcell {
 
-using Scenes = TypeList<CouetteScene, ParticlesScene, CoolingScene>;
+using Scenes = TypeList<CouetteScene, ParticlesScene, CoolingScene, OscillatingScene>;
 
 }  // namespace shearcell
