@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "base/detect.hpp"
+
 namespace shearcell {
 
 namespace {
@@ -48,16 +50,14 @@ bool speed_dependent(const LawChoice& l) {
 }
 
 namespace {
-template <class L, class = void>
-struct has_resolve : std::false_type {};
 template <class L>
-struct has_resolve<L, std::void_t<decltype(&L::template resolve<ContactParams>)>> : std::true_type {};
+using resolve_member = decltype(&L::template resolve<ContactParams>);
 
 template <class List>
 void resolve_list(List list, ContactParams& p) {
   for_each_type(list, [&](auto t) {
     using L = typename decltype(t)::type;
-    if constexpr (has_resolve<L>::value) L::resolve(p, p.template of<L>());
+    if constexpr (detected_v<resolve_member, L>) L::resolve(p, p.template of<L>());
   });
 }
 }  // namespace

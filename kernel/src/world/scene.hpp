@@ -30,6 +30,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/detect.hpp"
 #include "world/world.hpp"
 
 namespace shearcell {
@@ -73,33 +74,26 @@ struct SceneKey {
 };
 
 namespace scene_detail {
-template <class S, class = void>
-struct has_keys : std::false_type {};
 template <class S>
-struct has_keys<S, std::void_t<decltype(S::keys)>> : std::true_type {};
+using keys_member = decltype(S::keys);
+template <class S>
+using shared_keys_member = decltype(S::shared_keys);
 }  // namespace scene_detail
 
 // S's own keys, as an array (empty if it declares none).
 template <class S>
 constexpr auto scene_keys() {
-  if constexpr (scene_detail::has_keys<S>::value) {
+  if constexpr (detected_v<scene_detail::keys_member, S>) {
     return S::keys;
   } else {
     return std::array<SceneKey, 0>{};
   }
 }
 
-namespace scene_detail {
-template <class S, class = void>
-struct has_shared_keys : std::false_type {};
-template <class S>
-struct has_shared_keys<S, std::void_t<decltype(S::shared_keys)>> : std::true_type {};
-}  // namespace scene_detail
-
 // The shared keys S reads besides the untagged ones (empty if it names none).
 template <class S>
 constexpr auto scene_shared_keys() {
-  if constexpr (scene_detail::has_shared_keys<S>::value) {
+  if constexpr (detected_v<scene_detail::shared_keys_member, S>) {
     return S::shared_keys;
   } else {
     return std::array<const char*, 0>{};

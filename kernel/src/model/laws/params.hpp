@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <type_traits>
 
+#include "base/detect.hpp"
+
 namespace shearcell {
 
 // One parameter of a law: its key under contact., the field of the law's Params it fills,
@@ -32,18 +34,18 @@ struct LawKey {
 struct NoParams {};
 
 namespace law_detail {
-template <class L, class = void>
+template <class L>
+using params_member = typename L::Params;
+template <class L>
+using keys_member = decltype(L::keys);
+template <class L, bool = detected_v<params_member, L>>
 struct params_of {
   using type = NoParams;
 };
 template <class L>
-struct params_of<L, std::void_t<typename L::Params>> {
+struct params_of<L, true> {
   using type = typename L::Params;
 };
-template <class L, class = void>
-struct has_keys : std::false_type {};
-template <class L>
-struct has_keys<L, std::void_t<decltype(L::keys)>> : std::true_type {};
 }  // namespace law_detail
 
 // The block of parameters law L owns (NoParams if none).
@@ -53,7 +55,7 @@ using law_params_t = typename law_detail::params_of<L>::type;
 // L's keys, as an array (empty if it owns none).
 template <class L>
 constexpr auto law_keys() {
-  if constexpr (law_detail::has_keys<L>::value) {
+  if constexpr (detected_v<law_detail::keys_member, L>) {
     return L::keys;
   } else {
     return std::array<LawKey<law_params_t<L>>, 0>{};
