@@ -1,5 +1,7 @@
-"""Do two full runs give the same verdicts? Compares two results/checks.json, e.g. of the
-paper run with seed_offset 0 and 100 (README "Verdicts that hold"):
+"""Do two full runs give the same verdicts? Compares two results/checks.json (or two numbers
+files: a run's results/numbers.json, the book's docs/data/numbers.json and its readings'
+docs/data/readings/NAME.json), e.g. of the paper run with seed_offset 0 and 100 (README
+"Verdicts that hold"), or the literal reading against the jammed one (docs/jammed.md):
 
     python3 -m paper_checks.compare A/results/checks.json B/results/checks.json --md compare.md
 
@@ -29,9 +31,29 @@ from .report import _cell, claim_summary, claims_line, seeds_cell, summary, summ
 
 
 def load(path):
+    """(the file's document, its check records by id), from a run's results/checks.json or from
+    a book's numbers file (a run's results/numbers.json, docs/data/numbers.json, a reading's
+    docs/data/readings/NAME.json), whose rows carry each check's verdict, value and seeds as the
+    run judged them."""
     with open(path, encoding="utf-8") as f:
         doc = json.load(f)
-    return doc, {r["id"]: r for r in doc["claims"]}
+    if "claims" in doc:
+        return doc, {r["id"]: r for r in doc["claims"]}
+    if "rows" in (doc.get("checks") or {}):
+        src = doc.get("source") or {}
+        doc = {**doc, "source": f"revision {str(src.get('revision', 'unknown'))[:7]}, profile {src.get('profile')}, "
+                                f"{src.get('cpu')}, {src.get('date')}"}
+        return doc, {r["id"]: _numbers_record(r) for r in doc["checks"]["rows"]}
+    raise SystemExit(f"paper_checks.compare: {path} is neither a checks.json nor a numbers file")
+
+
+def _numbers_record(row):
+    """A numbers row as a check record: its seeds already written as the report writes them."""
+    rec = {"id": row["id"], "claim": row["claim"], "verdict": row["verdict"], "ours": row.get("ours"),
+           "seeds_text": row.get("seeds")}
+    if "robust" in row:
+        rec["robust"] = row["robust"]
+    return rec
 
 
 def kind_of_difference(va, vb):

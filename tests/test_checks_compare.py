@@ -142,3 +142,26 @@ def test_agreeing_on_claims_forgives_a_verdict_undecided_in_one_but_not_a_claim_
     contradiction = write(tmp_path / "d.json", [dict(r, verdict="PASS") if r["id"] == "x1" else r for r in RECORDS])
     assert compare.main([str(a), str(contradiction), "--agree-on", "claims"]) == 1
     assert "1 of them PASS against FAIL; 0 claims differ" in capsys.readouterr().err
+
+
+def test_a_numbers_file_compares_as_its_run_was_judged(tmp_path):
+    """The book's numbers files (docs/data/numbers.json, a reading's docs/data/readings/NAME.json)
+    carry each check's verdict, value and seeds: compare reads them as it reads checks.json, so
+    two readings kept in the book compare without their results trees."""
+    from workflow.lib import numbers
+
+    a = write(tmp_path / "a.json", RECORDS)
+    changed = [dict(r, verdict="PASS") if r["id"] == "b2" else r for r in RECORDS]
+    b_checks = write(tmp_path / "b_checks.json", changed)
+    b = tmp_path / "b_numbers.json"
+    b.write_text(json.dumps({"checks": numbers.checks_numbers(json.loads(b_checks.read_text())),
+                             "source": {"revision": "abcdef123456", "profile": "paper", "cpu": "X", "date": "d"}}))
+    assert compare.main([str(a), str(b), "--md", str(tmp_path / "cmp.md"), "--agree-on", "claims"]) == 1
+    text = (tmp_path / "cmp.md").read_text()
+    assert "revision abcdef1, profile paper" in text
+    assert "b2 (contradict)" in text
+    assert "| c1 | 3 | **INCONCLUSIVE** (4 (≈9 → PASS)) |" in text  # the seeds as its run wrote them
+    assert "| 2 | not reproduced | reproduced | **no** |" in text
+    with pytest.raises(SystemExit, match="neither a checks.json nor a numbers file"):
+        (tmp_path / "x.json").write_text("{}")
+        compare.load(tmp_path / "x.json")
