@@ -12,6 +12,10 @@ Three kinds, each checked by tests/test_book_numbers.py:
     /usr/bin/python3 -m workflow.lib.book publish results/numbers.json [--gallery]
         copies a run's numbers.json to docs/data/numbers.json (with --gallery its figures to
         docs/gallery/) and regenerates every generated part
+    /usr/bin/python3 -m workflow.lib.book publish-reading jammed J/results/numbers.json
+        keeps another reading's run beside the literal one: its numbers.json as
+        docs/data/readings/jammed.json (cited as `readings.jammed.…`), the figures a reader
+        compares between readings (READING_FIGURES) as docs/gallery/jammed/, and regenerates
     /usr/bin/python3 -m workflow.lib.book regenerate    from the committed docs/data/numbers.json
     /usr/bin/python3 -m workflow.lib.book check         exit 1 and say where the book disagrees
 """
@@ -27,6 +31,12 @@ from workflow.lib import book_blocks
 
 ROOT = Path(__file__).resolve().parent.parent.parent
 NUMBERS = "docs/data/numbers.json"
+READINGS = "docs/data/readings"
+# The figures where the packing state shows (the far field, the phi study, the force chains, the
+# fabric, the force distribution): kept for every reading beside the literal one's.
+READING_FIGURES = ("09", "15", "19", "20", "21")
+# Bytes a committed figure may take; a larger PNG is stored with a 256-colour palette.
+GALLERY_LIMIT = 300_000
 PAGES = ("README.md", "docs/*.md")
 GENERATED_FILES = {"docs/results.md": book_blocks.results_page}
 
@@ -39,7 +49,25 @@ class BookError(ValueError):
 
 
 def load_numbers(root=ROOT):
-    return json.loads((Path(root) / NUMBERS).read_text())
+    """docs/data/numbers.json, with every reading the book keeps under `readings` (by name)."""
+    root = Path(root)
+    numbers = json.loads((root / NUMBERS).read_text())
+    readings = {p.stem: json.loads(p.read_text()) for p in sorted((root / READINGS).glob("*.json"))}
+    if readings:
+        numbers["readings"] = readings
+    return numbers
+
+
+def copy_figure(src, dst):
+    """A run's figure into the gallery, within GALLERY_LIMIT (palette-quantised when larger)."""
+    shutil.copy2(src, dst)
+    if Path(dst).stat().st_size > GALLERY_LIMIT:
+        from PIL import Image
+
+        with Image.open(src) as im:
+            im.convert("RGB").quantize(colors=256).save(dst, optimize=True)
+    if Path(dst).stat().st_size > GALLERY_LIMIT:
+        raise BookError(f"{src}: {Path(dst).stat().st_size} bytes even quantised, more than {GALLERY_LIMIT}")
 
 
 def lookup(numbers, key):
@@ -162,12 +190,33 @@ def publish(numbers_json, root=ROOT, gallery=False):
     if gallery:
         figures = src.parent / "figures"
         for n in doc.get("figures", {}):
-            shutil.copy2(figures / f"fig{n}.png", root / "docs" / "gallery" / f"fig{n}.png")
+            copy_figure(figures / f"fig{n}.png", root / "docs" / "gallery" / f"fig{n}.png")
         doc["gallery"] = {k: doc["source"][k] for k in ("revision", "profile", "config", "date")}
     else:
         doc["gallery"] = old.get("gallery", {"revision": "unknown"})
     (root / NUMBERS).parent.mkdir(parents=True, exist_ok=True)
     (root / NUMBERS).write_text(json.dumps(doc, indent=1, ensure_ascii=False, sort_keys=True) + "\n")
+    regenerate(root)
+
+
+def publish_reading(name, numbers_json, root=ROOT, figures=READING_FIGURES):
+    """Keep another reading's run in the book: its numbers.json as docs/data/readings/NAME.json
+    and `figures` of its results/figures/ as docs/gallery/NAME/; then regenerate."""
+    if not re.fullmatch(r"[a-z][a-z0-9_]*", name) or name == "literal":
+        raise BookError(f"reading name {name!r}: lower-case letters, digits and _, and not 'literal'")
+    root = Path(root)
+    src = Path(numbers_json).resolve()
+    doc = json.loads(src.read_text())
+    doc["published"] = {"date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")}
+    gallery = root / "docs" / "gallery" / name
+    gallery.mkdir(parents=True, exist_ok=True)
+    for n in figures:
+        copy_figure(src.parent / "figures" / f"fig{n}.png", gallery / f"fig{n}.png")
+    doc["gallery"] = {**{k: doc["source"].get(k) for k in ("revision", "profile", "config", "date")},
+                      "figures": list(figures)}
+    out = root / READINGS / f"{name}.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(doc, indent=1, ensure_ascii=False, sort_keys=True) + "\n")
     regenerate(root)
 
 
@@ -178,11 +227,17 @@ def main(argv=None):
     pub = sub.add_parser("publish")
     pub.add_argument("numbers_json")
     pub.add_argument("--gallery", action="store_true", help="copy the run's figures to docs/gallery/ too")
+    rd = sub.add_parser("publish-reading")
+    rd.add_argument("name")
+    rd.add_argument("numbers_json")
+    rd.add_argument("--figures", default=",".join(READING_FIGURES), help="comma-separated figure numbers")
     sub.add_parser("regenerate")
     sub.add_parser("check")
     a = p.parse_args(argv)
     if a.cmd == "publish":
         publish(a.numbers_json, gallery=a.gallery)
+    elif a.cmd == "publish-reading":
+        publish_reading(a.name, a.numbers_json, figures=tuple(f.strip() for f in a.figures.split(",") if f.strip()))
     elif a.cmd == "regenerate":
         regenerate()
     else:

@@ -67,8 +67,13 @@ def race_line(r):
 
 def headline(n, base="docs/"):
     c, m = n["checks"], n["main_job"]
+    readings = n.get("readings") or {}
     lines = [f"The run recorded in [docs/data/numbers.json]({base}data/numbers.json): {provenance(n)}.", "",
-             f"- **Claims:** [{claims_line(c)}]({base}results.md#claims).",
+             f"- **Claims{', the literal reading' if readings else ''}:** [{claims_line(c)}]({base}results.md#claims)."]
+    for name, r in readings.items():
+        lines.append(f"- **Claims, the {name} reading** ({_rev(r['source'])}, [docs/{name}.md]({base}{name}.md)): "
+                     f"[{claims_line(r['checks'])}]({base}{name}.md#side-by-side).")
+    lines += [
              f"- **Checks:** [{verdicts_line(c)}]({base}results.md#checks).",
              f"- **The main job:** [{main_job_line(m)}]({base}results.md#the-main-job)."]
     if "race" in n:
@@ -210,6 +215,63 @@ def not_passing(n):
     return "\n".join(lines) + "\n"
 
 
+def _runs(n):
+    """The literal reading (the recorded run) and every other reading the book keeps."""
+    return {"literal": n, **(n.get("readings") or {})}
+
+
+def readings_side_by_side(n):
+    """docs/jammed.md's table: every check in each reading the book keeps (verdict and seeds,
+    value, robustness), the claims counted in each, and every check whose verdict differs with
+    the value it moved from and to."""
+    runs = _runs(n)
+    if len(runs) < 2:
+        return "The book keeps no reading besides the literal one (docs/data/readings/).\n"
+    names = list(runs)
+    rows = {name: {r["id"]: r for r in run["checks"]["rows"]} for name, run in runs.items()}
+    claims = {name: {c["claim"]: c for c in run["checks"]["claim_rows"]} for name, run in runs.items()}
+    lines = [f"- **{name}** ({provenance(run)}): {claims_line(run['checks'])}." for name, run in runs.items()]
+    lines += ["", "| claim | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
+    for k in sorted({c for by in claims.values() for c in by}):
+        lines.append(f"| {k} | " + " | ".join(_cell((claims[nm].get(k) or {}).get("status")) for nm in names) + " |")
+    ids = list(rows[names[0]]) + [i for nm in names[1:] for i in rows[nm] if i not in rows[names[0]]]
+    head = " | ".join(f"{nm}: verdict (seeds) | {nm}: ours ± error | {nm}: robustness" for nm in names)
+    lines += ["", f"| check | claim | {head} |", "|---|---|" + "---|---|---|" * len(names)]
+    moved = []
+    for i in ids:
+        cells = [f"`{i}`", next(rows[nm][i]["claim"] for nm in names if i in rows[nm])]
+        for nm in names:
+            r = rows[nm].get(i)
+            cells += ([f"**{r['verdict']}** ({r['seeds']})", r["ours"] or "—", r.get("robustness", "—")] if r
+                      else ["not in this run", "—", "—"])
+        lines.append("| " + " | ".join(_cell(v) for v in cells) + " |")
+        got = [rows[nm].get(i) for nm in names]
+        if all(got) and len({r["verdict"] for r in got}) > 1:
+            moved.append(f"- `{i}` (claim {got[0]['claim']}; expected {got[0].get('expected') or '—'}): " + " → ".join(
+                f"{nm} **{r['verdict']}** at {r['ours'] or '—'}" for nm, r in zip(names, got)))
+    lines += ["", f"**{len(moved)} checks change verdict between the readings**" + (", each with the value that moved:"
+                                                                                   if moved else "."), ""] + moved
+    return "\n".join(lines) + "\n"
+
+
+def readings_figures(n):
+    """docs/jammed.md's figures: each figure the book keeps of another reading beside the literal
+    reading's (docs/gallery/NAME/ against docs/gallery/)."""
+    runs = _runs(n)
+    others = {nm: r for nm, r in runs.items() if nm != "literal" and (r.get("gallery") or {}).get("figures")}
+    if not others:
+        return "The book keeps no figure of another reading (docs/gallery/NAME/).\n"
+    names = ["literal", *others]
+    lines = ["| Fig. | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
+    nums = sorted({f for r in others.values() for f in r["gallery"]["figures"]})
+    for num in nums:
+        cells = [f"![Fig. {int(num)}, literal](gallery/fig{num}.png)"]
+        cells += [f"![Fig. {int(num)}, {nm}](gallery/{nm}/fig{num}.png)" if num in r["gallery"]["figures"] else "—"
+                  for nm, r in others.items()]
+        lines.append(f"| {int(num)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def jamming_scan(n, root=None):
     """docs/jammed.md's table: the jamming scan kept in docs/data/jamming.json (its own run, not
     the recorded workflow run of numbers.json), as its target renders it."""
@@ -232,6 +294,8 @@ BLOCKS = {
     "headline": headline,
     "jamming-scan": jamming_scan,
     "not-passing": not_passing,
+    "readings-figures": readings_figures,
+    "readings-side-by-side": readings_side_by_side,
     "verdicts-cost": verdicts_cost,
     "stability-appendix": stability_appendix,
     "tradeoff-appendix": tradeoff_appendix,
