@@ -21,6 +21,9 @@ PAGE = """# Two readings
 
 <!-- generated: readings-figures -->
 <!-- /generated: readings-figures -->
+
+<!-- generated: not-passing -->
+<!-- /generated: not-passing -->
 """
 
 
@@ -75,6 +78,11 @@ def test_a_reading_is_kept_beside_the_literal_one_and_every_changed_check_is_lis
     assert f"- `{passing['id']}` (claim {claim};" in page and "jammed **FAIL** at 9.99 ± 0.01" in page
     assert "| check | claim | literal: verdict (seeds) |" in page and "jammed: robustness |" in page
     assert "![Fig. 19, jammed](gallery/jammed/fig19.png)" in page and "![Fig. 19, literal](gallery/fig19.png)" in page
+    # docs/fails.md's table: a check that fails in one reading only is listed, with both
+    fails = page[page.index("<!-- generated: not-passing -->"):]
+    assert "The jammed reading's run (" in fails and "| check | claim | literal: verdict (seeds) |" in fails
+    line = next(ln for ln in fails.splitlines() if ln.startswith(f"| `{passing['id']}` |"))
+    assert "**PASS**" in line and "**FAIL**" in line and "9.99 ± 0.01" in line
     readme = (tmp_path / "README.md").read_text()
     assert "**Claims, the literal reading:**" in readme and "**Claims, the jammed reading** (abcdef0" in readme
     # the book is consistent with what it keeps, and cites a reading's numbers by key

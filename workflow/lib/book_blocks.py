@@ -202,16 +202,35 @@ def results_page(n):
 
 
 def not_passing(n):
-    """docs/fails.md's table of the recorded run: every check that does not PASS, with its value,
-    seeds and robustness under the rules (the alternatives of its chosen freedoms)."""
-    c = n["checks"]
-    lines = [f"The recorded run ({provenance(n)}): {claims_line(c)}.", "",
-             "| check | claim | verdict | ours ± error | seeds | robustness |", "|---|---|---|---|---|---|"]
-    for r in c["rows"]:
-        if r["verdict"] != "PASS":
-            lines.append("| " + " | ".join(_cell(v) for v in (
-                f"`{r['id']}`", r["claim"], f"**{r['verdict']}**", r["ours"] or "—", r["seeds"],
-                r.get("robustness", "—"))) + " |")
+    """docs/fails.md's table of the recorded run and of every reading the book keeps beside it:
+    every check that does not PASS in one of them, with its verdict, seeds, value and robustness
+    under the rules (the alternatives of its chosen freedoms) in each."""
+    runs = _runs(n)
+    names = list(runs)
+    rows = {name: {r["id"]: r for r in run["checks"]["rows"]} for name, run in runs.items()}
+    lines = [f"The {name} reading's run ({provenance(run)}): {claims_line(run['checks'])}." for name, run in runs.items()]
+    if len(names) == 1:
+        lines = [f"The recorded run ({provenance(n)}): {claims_line(n['checks'])}."]
+        head, rule = "verdict | ours ± error | seeds | robustness", "---|---|---|---|"
+    else:
+        head = " | ".join(f"{nm}: verdict (seeds) | {nm}: ours ± error | {nm}: robustness" for nm in names)
+        rule = "---|---|---|" * len(names)
+    lines += ["", f"| check | claim | {head} |", f"|---|---|{rule}"]
+    ids = list(rows[names[0]]) + [i for nm in names[1:] for i in rows[nm] if i not in rows[names[0]]]
+    for i in ids:
+        got = [rows[nm].get(i) for nm in names]
+        if all(r is not None and r["verdict"] == "PASS" for r in got):
+            continue
+        first = next(r for r in got if r)
+        cells = [f"`{i}`", first["claim"]]
+        for r in got:
+            if r is None:
+                cells += ["not in this run", "—", "—"] if len(names) > 1 else ["—"] * 4
+            elif len(names) == 1:
+                cells += [f"**{r['verdict']}**", r["ours"] or "—", r["seeds"], r.get("robustness", "—")]
+            else:
+                cells += [f"**{r['verdict']}** ({r['seeds']})", r["ours"] or "—", r.get("robustness", "—")]
+        lines.append("| " + " | ".join(_cell(v) for v in cells) + " |")
     return "\n".join(lines) + "\n"
 
 
