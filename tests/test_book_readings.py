@@ -109,3 +109,16 @@ def test_a_reading_needs_a_name_that_is_not_the_literal_one(tmp_path):
 def test_every_committed_figure_is_within_the_gallery_limit():
     for f in sorted((ROOT / "docs" / "gallery").rglob("*.png")):
         assert f.stat().st_size <= book.GALLERY_LIMIT, f
+
+
+def test_the_comparison_in_the_docs_is_what_compare_makes_of_the_kept_readings(monkeypatch):
+    """docs/data/compare_literal_jammed.md is paper_checks.compare's output on the two numbers
+    files the book keeps (docs/jammed.md gives the command)."""
+    from paper_checks import compare
+
+    kept = ROOT / book.READINGS / "jammed.json"
+    if not kept.exists():
+        pytest.skip("the book keeps no jammed reading")
+    monkeypatch.chdir(ROOT)
+    lines = compare.compare(book.NUMBERS, f"{book.READINGS}/jammed.json", ("literal", "jammed"))[0]
+    assert (ROOT / "docs" / "data" / "compare_literal_jammed.md").read_text() == "\n".join(lines) + "\n"

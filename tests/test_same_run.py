@@ -5,12 +5,8 @@ from pathlib import Path
 
 import h5py
 import numpy as np
-import pytest
-
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
 import same_run  # noqa: E402
-
-pytestmark = pytest.mark.unit
 
 
 def _file(path, x, revision="a"):
