@@ -1,6 +1,6 @@
 """The book keeps another reading's run beside the literal one (workflow/lib/book.py
 publish-reading): its numbers as docs/data/readings/NAME.json, its comparison figures as
-docs/gallery/NAME/, the side-by-side table and figures of docs/jammed.md, and each reading's
+docs/gallery/<name>/, the side-by-side table and figures of docs/jammed.md, and each reading's
 claim count in the README's headline."""
 import copy
 import json

@@ -201,7 +201,7 @@ def publish(numbers_json, root=ROOT, gallery=False):
 
 def publish_reading(name, numbers_json, root=ROOT, figures=READING_FIGURES):
     """Keep another reading's run in the book: its numbers.json as docs/data/readings/NAME.json
-    and `figures` of its results/figures/ as docs/gallery/NAME/; then regenerate."""
+    and `figures` of its results/figures/ as docs/gallery/<name>/; then regenerate."""
     if not re.fullmatch(r"[a-z][a-z0-9_]*", name) or name == "literal":
         raise BookError(f"reading name {name!r}: lower-case letters, digits and _, and not 'literal'")
     root = Path(root)

@@ -275,11 +275,11 @@ def readings_side_by_side(n):
 
 def readings_figures(n):
     """docs/jammed.md's figures: each figure the book keeps of another reading beside the literal
-    reading's (docs/gallery/NAME/ against docs/gallery/)."""
+    reading's (docs/gallery/<name>/ against docs/gallery/)."""
     runs = _runs(n)
     others = {nm: r for nm, r in runs.items() if nm != "literal" and (r.get("gallery") or {}).get("figures")}
     if not others:
-        return "The book keeps no figure of another reading (docs/gallery/NAME/).\n"
+        return "The book keeps no figure of another reading (docs/gallery/<name>/).\n"
     names = ["literal", *others]
     lines = ["| Fig. | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
     nums = sorted({f for r in others.values() for f in r["gallery"]["figures"]})
