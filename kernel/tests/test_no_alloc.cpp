@@ -67,3 +67,25 @@ TEST(TimeLoop, StepsWithoutHeapAllocation) {
     EXPECT_EQ(g_allocations.load(), 0) << law << ": heap allocations inside the time loop";
   }
 }
+
+// A scene that moves its rings every step does so without allocating (the oscillating scene's
+// strain path reads its period in the time loop).
+TEST(TimeLoop, OscillatingRingsStepWithoutHeapAllocation) {
+  const nlohmann::json cfg = {
+      {"scene", "oscillating"},
+      {"species", {{{"count", 140}}, {{"count", 20}}}},
+      {"walls", {{"inner", {{"radius", 0.05}, {"omega", 0.5}}}, {"outer", {{"radius", 0.09}}}}},
+      {"protocol", {{"compression_rate", 0.02}, {"relax_time", 0.2}}},
+      {"oscillating", {{"period", 0.5}, {"cycles", 4}}},
+      {"output", {{"snapshots", {{"count", 0}}}}}};
+  Simulation sim(parse_config(cfg));
+  sim.init();
+  const double shear_start = sim.world().cfg.derived.at("measured_start");
+  sim.advance(static_cast<long>(shear_start / sim.world().dt) + 10);
+  g_allocations = 0;
+  g_counting = true;
+  sim.advance(20000);  // the rings oscillating
+  g_counting = false;
+  EXPECT_GT(sim.world().t, shear_start);
+  EXPECT_EQ(g_allocations.load(), 0) << "heap allocations inside the time loop";
+}

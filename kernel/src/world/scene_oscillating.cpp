@@ -1,7 +1,7 @@
 #include "world/scene_oscillating.hpp"
 
 #include <cmath>
-
+#include <string>
 
 namespace shearcell {
 
@@ -26,21 +26,24 @@ void OscillatingScene::derive(Config& c) const {
   couette_.derive(c);
 }
 
-// Couette's compression and relaxation, the rings at rest; from the start of shear each ring's
-// angle and angular velocity are the oscillation's, and its bumps follow it.
+// Couette's compression and relaxation, the rings at rest; from the start of shear the outer ring
+// at its radius and each ring on its strain path, its bumps placed once a step as couette's are.
 void OscillatingScene::set_boundaries(World& w, const Schedule& s, double t) const {
-  couette_.set_boundaries(w, s, t);
   const double tau = t - s.measured_start();
-  if (tau < 0) return;
-  const double period = w.cfg.scene_number("oscillating.period");
-  int index = 0;
-  for (Ring* r : {&w.inner, &w.outer}) {
-    const double amplitude = r == &w.inner ? w.cfg.inner.omega : w.cfg.outer.omega;
-    r->omega = angular_velocity(amplitude, period, tau);
-    r->angle = angle(amplitude, period, tau);
-    if (amplitude != 0) w.b.place(*r, index);
-    ++index;
+  if (tau < 0) {
+    couette_.set_boundaries(w, s, t);
+    return;
   }
+  static const std::string kPeriod = std::string(name) + ".period";  // no string built per step
+  const double period = w.cfg.scene_number(kPeriod);
+  const bool was_moving_in = scene_detail::ring_moving(w.inner), was_moving_out = scene_detail::ring_moving(w.outer);
+  w.outer.radius = w.cfg.outer.radius;
+  w.outer.radial_speed = 0;
+  w.inner.omega = angular_velocity(w.cfg.inner.omega, period, tau);
+  w.inner.angle = angle(w.cfg.inner.omega, period, tau);
+  w.outer.omega = angular_velocity(w.cfg.outer.omega, period, tau);
+  w.outer.angle = angle(w.cfg.outer.omega, period, tau);
+  scene_detail::place_moving_bumps(w, was_moving_in, was_moving_out, t);
 }
 
 }  // namespace shearcell
