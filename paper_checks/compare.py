@@ -47,6 +47,11 @@ def load(path):
     raise SystemExit(f"paper_checks.compare: {path} is neither a checks.json nor a numbers file")
 
 
+def _seeds(r):
+    """A record's seeds cell: a numbers file's row carries it as its run's report wrote it."""
+    return r.get("seeds_text") or seeds_cell(r)
+
+
 def _numbers_record(row):
     """A numbers row as a check record: its seeds already written as the report writes them."""
     rec = {"id": row["id"], "claim": row["claim"], "verdict": row["verdict"], "ours": row.get("ours"),
@@ -101,8 +106,8 @@ def compare(a_path, b_path, names=("A", "B"), computable_in_both=False, in_both=
     for i in both:
         ra, rb = a[i], b[i]
         lines.append("| " + " | ".join(_cell(v) for v in (
-            i, ra["claim"], f"**{ra['verdict']}** ({seeds_cell(ra)})", ra["ours"] or "—",
-            f"**{rb['verdict']}** ({seeds_cell(rb)})", rb["ours"] or "—",
+            i, ra["claim"], f"**{ra['verdict']}** ({_seeds(ra)})", ra["ours"] or "—",
+            f"**{rb['verdict']}** ({_seeds(rb)})", rb["ours"] or "—",
             "yes" if ra["verdict"] == rb["verdict"] else f"**no**: {kinds[i]}")) + " |")
     ca = {c["claim"]: c for c in claim_summary(list(a.values()))}
     cb = {c["claim"]: c for c in claim_summary(list(b.values()))}

@@ -80,8 +80,6 @@ def robust_line(records) -> str:
 def seeds_cell(r) -> str:
     """The seeds behind a verdict ('4', '2–4' when its study points differ; '—' when nothing
     statistical was read) and, for INCONCLUSIVE, the seeds that would decide it."""
-    if r.get("seeds_text"):  # a numbers file's row, written by this function when its run was judged
-        return r["seeds_text"]
     s = r.get("seeds")
     if not s:
         text = "—"

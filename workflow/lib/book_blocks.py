@@ -207,29 +207,17 @@ def not_passing(n):
     under the rules (the alternatives of its chosen freedoms) in each."""
     runs = _runs(n)
     names = list(runs)
-    rows = {name: {r["id"]: r for r in run["checks"]["rows"]} for name, run in runs.items()}
-    lines = [f"The {name} reading's run ({provenance(run)}): {claims_line(run['checks'])}." for name, run in runs.items()]
+    rows, ids = _rows_by_run(runs)
     if len(names) == 1:
         lines = [f"The recorded run ({provenance(n)}): {claims_line(n['checks'])}."]
-        head, rule = "verdict | ours ± error | seeds | robustness", "---|---|---|---|"
     else:
-        head = " | ".join(f"{nm}: verdict (seeds) | {nm}: ours ± error | {nm}: robustness" for nm in names)
-        rule = "---|---|---|" * len(names)
-    lines += ["", f"| check | claim | {head} |", f"|---|---|{rule}"]
-    ids = list(rows[names[0]]) + [i for nm in names[1:] for i in rows[nm] if i not in rows[names[0]]]
+        lines = [f"The {nm} reading's run ({provenance(run)}): {claims_line(run['checks'])}." for nm, run in runs.items()]
+    lines += ["", f"| check | claim | {_reading_head(names)} |", "|---|---|" + "---|---|---|" * len(names)]
     for i in ids:
         got = [rows[nm].get(i) for nm in names]
         if all(r is not None and r["verdict"] == "PASS" for r in got):
             continue
-        first = next(r for r in got if r)
-        cells = [f"`{i}`", first["claim"]]
-        for r in got:
-            if r is None:
-                cells += ["not in this run", "—", "—"] if len(names) > 1 else ["—"] * 4
-            elif len(names) == 1:
-                cells += [f"**{r['verdict']}**", r["ours"] or "—", r["seeds"], r.get("robustness", "—")]
-            else:
-                cells += [f"**{r['verdict']}** ({r['seeds']})", r["ours"] or "—", r.get("robustness", "—")]
+        cells = [f"`{i}`", next(r for r in got if r)["claim"]] + [c for r in got for c in _reading_cells(r)]
         lines.append("| " + " | ".join(_cell(v) for v in cells) + " |")
     return "\n".join(lines) + "\n"
 
@@ -237,6 +225,26 @@ def not_passing(n):
 def _runs(n):
     """The literal reading (the recorded run) and every other reading the book keeps."""
     return {"literal": n, **(n.get("readings") or {})}
+
+
+def _rows_by_run(runs):
+    """{reading: {check id: row}}, and every check id in order (the first reading's, then any only
+    another holds)."""
+    rows = {name: {r["id"]: r for r in run["checks"]["rows"]} for name, run in runs.items()}
+    names = list(rows)
+    ids = list(rows[names[0]]) + [i for nm in names[1:] for i in rows[nm] if i not in rows[names[0]]]
+    return rows, ids
+
+
+def _reading_cells(r):
+    """One reading's cells of a check: verdict (seeds), value, robustness."""
+    if r is None:
+        return ["not in this run", "—", "—"]
+    return [f"**{r['verdict']}** ({r['seeds']})", r["ours"] or "—", r.get("robustness", "—")]
+
+
+def _reading_head(names):
+    return " | ".join(f"{nm}: verdict (seeds) | {nm}: ours ± error | {nm}: robustness" for nm in names)
 
 
 def readings_side_by_side(n):
@@ -247,24 +255,18 @@ def readings_side_by_side(n):
     if len(runs) < 2:
         return "The book keeps no reading besides the literal one (docs/data/readings/).\n"
     names = list(runs)
-    rows = {name: {r["id"]: r for r in run["checks"]["rows"]} for name, run in runs.items()}
+    rows, ids = _rows_by_run(runs)
     claims = {name: {c["claim"]: c for c in run["checks"]["claim_rows"]} for name, run in runs.items()}
     lines = [f"- **{name}** ({provenance(run)}): {claims_line(run['checks'])}." for name, run in runs.items()]
     lines += ["", "| claim | " + " | ".join(names) + " |", "|---|" + "---|" * len(names)]
     for k in sorted({c for by in claims.values() for c in by}):
         lines.append(f"| {k} | " + " | ".join(_cell((claims[nm].get(k) or {}).get("status")) for nm in names) + " |")
-    ids = list(rows[names[0]]) + [i for nm in names[1:] for i in rows[nm] if i not in rows[names[0]]]
-    head = " | ".join(f"{nm}: verdict (seeds) | {nm}: ours ± error | {nm}: robustness" for nm in names)
-    lines += ["", f"| check | claim | {head} |", "|---|---|" + "---|---|---|" * len(names)]
+    lines += ["", f"| check | claim | {_reading_head(names)} |", "|---|---|" + "---|---|---|" * len(names)]
     moved = []
     for i in ids:
-        cells = [f"`{i}`", next(rows[nm][i]["claim"] for nm in names if i in rows[nm])]
-        for nm in names:
-            r = rows[nm].get(i)
-            cells += ([f"**{r['verdict']}** ({r['seeds']})", r["ours"] or "—", r.get("robustness", "—")] if r
-                      else ["not in this run", "—", "—"])
-        lines.append("| " + " | ".join(_cell(v) for v in cells) + " |")
         got = [rows[nm].get(i) for nm in names]
+        cells = [f"`{i}`", next(r for r in got if r)["claim"]] + [c for r in got for c in _reading_cells(r)]
+        lines.append("| " + " | ".join(_cell(v) for v in cells) + " |")
         if all(got) and len({r["verdict"] for r in got}) > 1:
             moved.append(f"- `{i}` (claim {got[0]['claim']}; expected {got[0].get('expected') or '—'}): " + " → ".join(
                 f"{nm} **{r['verdict']}** at {r['ours'] or '—'}" for nm, r in zip(names, got)))
