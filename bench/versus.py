@@ -25,16 +25,17 @@ from workflow.lib.numbers import cpu_model  # noqa: E402  (the project's one CPU
 
 
 def table(stdout):
-    """{case: ns_min} from what `shearcell bench` prints on stdout: a table for several cases,
-    key-value lines ("case NAME", "ns_per_particle_step X") for one."""
+    """{case: ns_min} from what `shearcell bench` prints on stdout: a table for several cases
+    (up to a blank line), key-value lines ("case NAME", "ns_per_particle_step X") for one."""
     rows = {}
     lines = stdout.splitlines()
     start = next((i for i, l in enumerate(lines) if l.split()[:2] == ["case", "ns_min"]), None)
     if start is not None:
         for line in lines[start + 1:]:
             f = line.split()
-            if len(f) >= 2:
-                rows[f[0]] = float(f[1])
+            if not f:  # the table ends at its first blank line (the floor's overheads follow)
+                break
+            rows[f[0]] = float(f[1])
         return rows
     kv = dict(l.split(None, 1) for l in lines if len(l.split()) == 2)
     if "case" in kv and "ns_per_particle_step" in kv:

@@ -30,6 +30,8 @@ def table(stdout):
     rows = {}
     for line in stdout.splitlines()[1:]:
         f = line.split()
+        if not f:  # the table ends at a blank line; the floor's overheads follow
+            break
         rows[f[0]] = {"ns_min": float(f[1]), "ns_max": float(f[2]), "ratio": float(f[3]), "contacts": float(f[4])}
     return rows
 
@@ -56,13 +58,19 @@ def test_cases_on_one_state(tmp_path):
     r = bench(tmp_path, "--case", ",".join(cases), "--steps", "300", "--repeat", "2")
     rows = table(r.stdout)
     assert list(rows) == cases
+    # The floor's overheads: one line per other case, its minimum over the floor's.
+    over = {l.split()[1]: float(l.split()[2]) for l in r.stdout.splitlines() if l.startswith("overhead_over_floor ")}
+    assert set(over) == set(cases) - {"floor"}
+    for name, x in over.items():
+        assert x == pytest.approx(rows[name]["ns_min"] / rows["floor"]["ns_min"], rel=2e-2), name
+    assert re.search(r"^floor: neighbour search \d+\.\d+ ns per particle-step", r.stdout, re.M)
     for name, row in rows.items():
         assert 0 < row["ns_min"] <= row["ns_max"], name
     ref = rows["sheared"]["contacts"]
     assert ref > 2.0  # a sheared packing, not a gas
     # The same state: the cases that keep the disks where they are keep their contacts (the
     # smooth rings stand where the bumps stood; the particles scene keeps the rings).
-    for name in ("tangential-spring", "no-bottom-friction", "smooth-walls", "snapshots", "contacts", "particles", "lammps-model",
+    for name in ("floor", "tangential-spring", "no-bottom-friction", "smooth-walls", "snapshots", "contacts", "particles", "lammps-model",
                  "two-threads"):
         assert abs(rows[name]["contacts"] - ref) < 0.25 * ref, name
     # Without rings nothing holds the packing: it comes apart.
@@ -105,7 +113,9 @@ def test_versus_reads_the_bench_table_and_takes_each_binarys_minimum():
     spec.loader.exec_module(versus)
     out = ("bench: disks 2911\ncase                   ns_min   ns_max    ratio  contacts  what\n"
            "sheared                 44.58    45.96    1.000      2.71  the reference\n"
-           "springs                 36.97    42.71    0.829      2.03  tangential springs\n")
+           "springs                 36.97    42.71    0.829      2.03  tangential springs\n"
+           "\nfloor: neighbour search 0.31 ns per particle-step besides (left out of the floor)\n"
+           "overhead_over_floor sheared 1.046\n")
     assert versus.table(out) == {"sheared": 44.58, "springs": 36.97}
     one = "case sheared\ndisks 2911\nsteps 200\ncontacts_per_disk 2.78\ntable_rebuilds 1\nns_per_particle_step 41.01\n"
     assert versus.table(one) == {"sheared": 41.01}

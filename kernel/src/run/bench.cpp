@@ -38,6 +38,15 @@ const std::vector<BenchCase>& bench_cases() {
     };
     add("sheared", "the reference: Table II, Eq. 4 friction, mu_bottom 2e-5, bumps, no output", json::object());
     {
+      // What the kernel cannot do without on this state: the ring motion, the force pass
+      // (disk-disk, disk-bump, bottom friction) and the integration. The other cases' time
+      // over this one is the overhead of everything else (overheads_over_floor).
+      BenchCase* b = add("floor", "the reference's essential step alone: ring motion, force pass, integration; no "
+                                  "overlap or finiteness checks, the neighbour search's time left out",
+                         json::object());
+      b->floor = true;
+    }
+    {
       BenchCase* b = add("rest", "a packing at rest: the reference cell, rings still, 50 s after relaxation "
                                  "(velocities decayed to ~1e-305 m/s; subnormal without FTZ/DAZ)",
                          {{"walls", {{"inner", {{"omega", 0.0}}}}}});
@@ -265,7 +274,10 @@ std::vector<BenchRow> run_bench_cases(const std::vector<std::string>& names, con
       const long builds0 = w.search.builds(), compactions0 = w.search.compactions();
       const double c0 = thread_cpu_seconds();
       const auto t0 = std::chrono::steady_clock::now();
-      if (r.snap_every > 0) {
+      double search_s = 0;
+      if (r.c->floor) {
+        search_s = sim.advance_floor(steps);
+      } else if (r.snap_every > 0) {
         long done = 0;
         while (done < steps) {
           const long batch = std::min(r.snap_every - 1, steps - done);
@@ -281,11 +293,12 @@ std::vector<BenchRow> run_bench_cases(const std::vector<std::string>& names, con
       }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double cpu = thread_cpu_seconds() - c0;
-      const double ns = (r.c->wall_time ? wall : cpu) * 1e9 / (double(steps) * double(w.d.n));
+      const double per = 1e9 / (double(steps) * double(w.d.n));
+      const double ns = ((r.c->wall_time ? wall : cpu) - search_s) * per;
       rows[k].name = r.c->name;
       rows[k].what = r.c->what;
       rows[k].ns.push_back(ns);
-      rows[k].last = {ns, contacts_per_disk(w), w.search.builds() - builds0, steps, w.d.n};
+      rows[k].last = {ns, contacts_per_disk(w), w.search.builds() - builds0, steps, w.d.n, search_s * per};
       if (o.verbose)
         std::fprintf(stderr,
                      "bench: %-18s round %d: %.3f s cpu, %.3f s wall, %.2f ns; table %.2f disk and %.2f bump "
@@ -296,6 +309,16 @@ std::vector<BenchRow> run_bench_cases(const std::vector<std::string>& names, con
     }
   }
   return rows;
+}
+
+std::vector<std::pair<std::string, double>> overheads_over_floor(const std::vector<BenchRow>& rows) {
+  auto least = [](const BenchRow& r) { return *std::min_element(r.ns.begin(), r.ns.end()); };
+  const auto f = std::find_if(rows.begin(), rows.end(), [](const BenchRow& r) { return r.name == "floor"; });
+  std::vector<std::pair<std::string, double>> out;
+  if (f == rows.end()) return out;
+  for (const BenchRow& r : rows)
+    if (&r != &*f) out.emplace_back(r.name, least(r) / least(*f));
+  return out;
 }
 
 }  // namespace shearcell

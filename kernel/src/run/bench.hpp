@@ -18,6 +18,7 @@ struct BenchResult {
   long rebuilds;
   long steps;
   std::size_t disks;
+  double search_ns = 0;  // the floor case: ns per particle-step of the neighbour search, left out
 };
 
 struct BenchCase {
@@ -30,6 +31,7 @@ struct BenchCase {
   long snapshot_every = 0;   // a recorded snapshot every this many steps (0: none)
   double steps_factor = 1;   // times the --steps of the run
   bool wall_time = false;    // timed by the wall clock (a run on several threads), not thread CPU time
+  bool floor = false;        // the essential step alone (Stepper::floor_steps), the search's time left out
 };
 
 nlohmann::json bench_config();
@@ -55,5 +57,9 @@ struct BenchRow {
 
 // Runs the named cases (in the given order) round-robin `repeat` times.
 std::vector<BenchRow> run_bench_cases(const std::vector<std::string>& names, const BenchOptions& o);
+
+// Each case's minimum over the floor case's minimum, for the cases run with `floor`: the
+// kernel's overhead over its own essential step. Empty without a floor row.
+std::vector<std::pair<std::string, double>> overheads_over_floor(const std::vector<BenchRow>& rows);
 
 }  // namespace shearcell

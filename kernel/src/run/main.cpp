@@ -257,6 +257,14 @@ int cmd_bench(const std::vector<std::string>& a) {
     std::printf("%-20s %8.2f %8.2f %8.3f %9.2f  %s\n", r.name.c_str(), lo, hi, lo / ref, r.last.contacts_per_disk,
                 r.what.c_str());
   }
+  // The overhead over the floor, after the table and a blank line (where bench/versus.py stops
+  // reading the table).
+  for (const BenchRow& r : rows)
+    if (r.name == "floor")
+      std::printf("\nfloor: neighbour search %.2f ns per particle-step besides (left out of the floor)\n",
+                  r.last.search_ns);
+  for (const auto& [name, x] : overheads_over_floor(rows))
+    std::printf("overhead_over_floor %s %.3f\n", name.c_str(), x);
   return kOk;
 }
 

@@ -75,6 +75,7 @@ long Simulation::total_steps() const { return to_step(s_.end, w_.dt); }
 
 void Simulation::init() { stepper_->init(w_, s_); }
 void Simulation::advance(long steps) { stepper_->steps(w_, s_, steps); }
+double Simulation::advance_floor(long steps) { return stepper_->floor_steps(w_, s_, steps); }
 
 ObservableRow Simulation::observe() {
   const bool keep = rec_.want_contacts;

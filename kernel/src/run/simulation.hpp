@@ -45,6 +45,9 @@ class Simulation {
   // For the benchmark: step without recording.
   void init();
   void advance(long steps);
+  // For the benchmark's floor: the same steps without their checks; returns the seconds the
+  // neighbour search took in them (Stepper::floor_steps).
+  double advance_floor(long steps);
   // One recorded step; returns the observables of its instant (tests, diagnostics).
   ObservableRow observe();
   // For the benchmark: one recorded step that takes a snapshot, as the time loop does

@@ -1,5 +1,6 @@
 #include "run/stepper.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -91,6 +92,32 @@ class StepperImpl final : public Stepper {
     check_finite(w);
   }
 
+  double floor_steps(World& w, const Schedule& s, long n) override {
+    using Clock = std::chrono::steady_clock;
+    const FlushSubnormals ftz;
+    Clock::duration search{};
+    for (long k = 0; k < n; ++k) {
+      set_rings(w, s, w.t);
+      integ_->pre(motion(w));
+      // The search runs as in steps() (its table is what the forces read), timed apart: a
+      // rebuild every ~10^3 steps and a refresh every ~20, so two clock reads each cost nothing.
+      if (w.search.needs_rebuild(w.inner, w.outer)) {
+        const auto t0 = Clock::now();
+        w.search.build(w.d, w.b, w.inner, w.outer, w.table);
+        search += Clock::now() - t0;
+      } else if (w.search.needs_compaction()) {
+        const auto t0 = Clock::now();
+        w.search.compact(w.d, w.table);
+        search += Clock::now() - t0;
+      }
+      compute_forces<L, false>(w, nullptr);
+      integ_->post(motion(w));
+      integ_->advance(motion(w));
+      tick(w);
+    }
+    return std::chrono::duration<double>(search).count();
+  }
+
   void begin_recorded(World& w, const Schedule& s, Recorder& rec) override {
     const FlushSubnormals ftz;
     advance_forces<true>(w, s, &rec);
@@ -150,6 +177,15 @@ class PhasedStepper final : public Stepper {
       n -= to_measured;
     }
     at(w, s).steps(w, s, n);
+  }
+  double floor_steps(World& w, const Schedule& s, long n) override {
+    const long to_measured = measured_step(w, s) - w.step;
+    double search = 0;
+    if (to_measured > 0 && to_measured < n) {
+      search += prep_->floor_steps(w, s, to_measured);
+      n -= to_measured;
+    }
+    return search + at(w, s).floor_steps(w, s, n);
   }
   void begin_recorded(World& w, const Schedule& s, Recorder& rec) override {
     active_ = &at(w, s);

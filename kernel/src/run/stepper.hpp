@@ -17,6 +17,10 @@ class Stepper {
   virtual void init(World& w, const Schedule& s) = 0;
   // n steps without recording.
   virtual void steps(World& w, const Schedule& s, long n) = 0;
+  // The same n steps as steps(), without their checks (overlap bound, finiteness): the
+  // essential step the bench calls its floor. Returns the seconds (steady clock) spent in the
+  // neighbour search's rebuilds and refreshes, which the floor leaves out of its time.
+  virtual double floor_steps(World& w, const Schedule& s, long n) = 0;
   // One step whose forces are recorded; `between` runs after the forces, before the
   // positions move on, so it sees positions and velocities of one instant.
   template <class F>
