@@ -52,6 +52,12 @@ class Integrator {
   virtual void pre(Motion w) = 0;      // before the forces of a step
   virtual void post(Motion w) = 0;     // after them (a snapshot is taken after post)
   virtual void advance(Motion w) = 0;  // to the next step
+  // An integrator whose pre and post do nothing and whose advance is disk by disk may be run
+  // in chunks inside the force pass's parallel region (run/fused_step.hpp): advance(w) is
+  // then advance_chunk over [0, n) in chunks, then finish_advance with the largest result.
+  virtual bool chunked() const { return false; }
+  virtual double advance_chunk(Motion, std::size_t, std::size_t) { return 0; }
+  virtual void finish_advance(Motion, double) {}
   virtual double out_v(MotionView w, std::size_t i, int c) const = 0;  // full-step velocity (c: 0 x, 1 y)
   virtual double out_w(MotionView w, std::size_t i) const = 0;
   virtual std::vector<double> state() const = 0;  // what a checkpoint carries
@@ -93,8 +99,13 @@ class VerletIntegrator final : public Integrator {
     for_chunks(C, [&](int c) { vmax2[c] = advance_range(w, chunk_begin(w.d.n, C, c), chunk_begin(w.d.n, C, c + 1)); });
     double m = vmax2[0];
     for (int c = 1; c < C; ++c) m = vmax(m, vmax2[c]);
+    finish_advance(w, m);
+  }
+  bool chunked() const override { return true; }
+  double advance_chunk(Motion w, std::size_t i0, std::size_t i1) override { return advance_range(w, i0, i1); }
+  void finish_advance(Motion w, double vmax2) override {
     w.pairs.disk_valid = true;
-    w.search.add_disk_motion(std::sqrt(m) * w.dt);
+    w.search.add_disk_motion(std::sqrt(vmax2) * w.dt);
   }
   void kick(Motion w, double frac) {
     Disks& d = w.d;
@@ -197,6 +208,9 @@ class EulerIntegrator final : public Integrator {
   double out_v(MotionView w, std::size_t i, int c) const override { return c == 0 ? w.d.vx[i] : w.d.vy[i]; }
   double out_w(MotionView w, std::size_t i) const override { return w.d.w[i]; }
   void advance(Motion w) override { verlet_.advance(w); }  // the same kick-drift pass, no prediction
+  bool chunked() const override { return true; }
+  double advance_chunk(Motion w, std::size_t i0, std::size_t i1) override { return verlet_.advance_chunk(w, i0, i1); }
+  void finish_advance(Motion w, double vmax2) override { verlet_.finish_advance(w, vmax2); }
   std::vector<double> state() const override { return {}; }
   void restore(const std::vector<double>&) override {}
 

@@ -36,14 +36,14 @@ inline void ring_contact(PackedForce& f, Recorder* rec, const ContactParams& p, 
 }
 
 template <class L, bool REC>
-inline void wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& ring,
-                          const std::vector<std::int32_t>& list, std::vector<double>& hist, PartnerKind kind) {
+inline double wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& ring,
+                            const std::vector<std::int32_t>& list, std::vector<double>& hist, PartnerKind kind,
+                            double maxd) {
   constexpr bool kHist = L::has_history;
   Disks& d = w.d;
   const ContactParams& p = w.cfg.contact;
   const double mu = w.cfg.mu_wall, dt = w.dt, R = ring.radius, om = ring.omega, vr = ring.radial_speed;
   const double side = ring.inner ? -1.0 : 1.0;  // normal from the disk to the wall = side * r_hat
-  double maxd = w.max_delta;
   for (std::size_t k = 0; k < list.size(); ++k) {
     const std::int32_t i = list[k];
     const double x = d.x[i], y = d.y[i], ai = d.radius[i];
@@ -62,7 +62,7 @@ inline void wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& r
     ring_contact<L, REC>(F[i], rec, p, ring.inner, i, 0, kind, x, y, ai, nx, ny, delta, cf);
     maxd = std::max(maxd, delta);
   }
-  w.max_delta = maxd;
+  return maxd;
 }
 
 // Eq. 7 as a drag coefficient c (force = -c v): mu_b G / |v|, regularised below v_reg and
@@ -186,32 +186,23 @@ double pair_chunks(World& w, const ContactParams& p, double mu, double dt, Rec&&
   return m;
 }
 
+// The contacts with the rings: disk-bump pairs from the table and disks on the smooth rings,
+// summed into F (chunk 0's sums, after its disk-disk pairs); returns the largest overlap.
 template <class L, bool REC>
-void compute_forces(World& w, Recorder* rec) {
+double ring_pass(World& w, Recorder* rec, PackedForce* __restrict F) {
   constexpr bool kHist = L::has_history;
-  Disks& d = w.d;
+  const Disks& d = w.d;
   const Bumps& b = w.b;
   NeighborTable& t = w.table;
   const ContactParams p = w.cfg.contact;  // by value: the force stores cannot alias it
-  const double mu = w.cfg.mu_disk, mub = w.cfg.mu_bump, dt = w.dt;
+  const double mub = w.cfg.mu_bump, dt = w.dt;
   const double* __restrict x = d.x.data();
   const double* __restrict y = d.y.data();
   const double* __restrict vx = d.ux.data();
   const double* __restrict vy = d.uy.data();
   const double* __restrict om = d.uw.data();
   const double* __restrict rad = d.radius.data();
-  if (!w.pairs.disk_valid) w.pairs.pack(d);
-  w.pairs.disk_valid = false;  // the disks move before the next pass
-  PackedForce* __restrict F = w.pairs.sums(0);
-  double maxd;
-  if constexpr (REC) {
-    maxd = pair_chunks<L>(w, p, mu, dt, [&](const PairRecord& c) {
-      rec->add(c.i, c.j, kDisk, c.nx, c.ny, c.fn, c.ft, c.delta, L::Elastic::energy(p, c.delta));
-    });
-  } else {
-    maxd = pair_chunks<L>(w, p, mu, dt, NoRecord{});
-  }
-  maxd = std::max(maxd, 0.0);
+  double maxd = 0;
   // Disk-bump entries are few (~0.1 per disk) and mostly touching: a plain branchy loop.
   double dummy = 0;
   for (std::size_t k = 0; k < t.bnbr.size(); ++k) {
@@ -233,11 +224,29 @@ void compute_forces(World& w, Recorder* rec) {
     ring_contact<L, REC>(F[i], rec, p, inner, i, id, inner ? kInnerBump : kOuterBump, xi, yi, ai, nx, ny, delta, cf);
     maxd = std::max(maxd, delta);
   }
-  w.max_delta = maxd;
   if (w.cfg.walls_enabled) {
-    wall_contacts<L, REC>(w, rec, F, w.inner, t.win, t.win_hist, kInnerWall);
-    wall_contacts<L, REC>(w, rec, F, w.outer, t.wout, t.wout_hist, kOuterWall);
+    maxd = wall_contacts<L, REC>(w, rec, F, w.inner, t.win, t.win_hist, kInnerWall, maxd);
+    maxd = wall_contacts<L, REC>(w, rec, F, w.outer, t.wout, t.wout_hist, kOuterWall, maxd);
   }
+  return maxd;
+}
+
+template <class L, bool REC>
+void compute_forces(World& w, Recorder* rec) {
+  const ContactParams p = w.cfg.contact;
+  const double mu = w.cfg.mu_disk, dt = w.dt;
+  if (!w.pairs.disk_valid) w.pairs.pack(w.d);
+  w.pairs.disk_valid = false;  // the disks move before the next pass
+  double maxd;
+  if constexpr (REC) {
+    maxd = pair_chunks<L>(w, p, mu, dt, [&](const PairRecord& c) {
+      rec->add(c.i, c.j, kDisk, c.nx, c.ny, c.fn, c.ft, c.delta, L::Elastic::energy(p, c.delta));
+    });
+  } else {
+    maxd = pair_chunks<L>(w, p, mu, dt, NoRecord{});
+  }
+  maxd = std::max(maxd, 0.0);
+  w.max_delta = std::max(maxd, ring_pass<L, REC>(w, rec, w.pairs.sums(0)));
   // Back to the arrays the integrators read, adding the bottom friction on the way.
   if (w.cfg.mu_bottom > 0) unpack_all<true>(w);
   else unpack_all<false>(w);

@@ -8,6 +8,7 @@
 #include "base/flush_subnormals.hpp"
 #include "numerics/integrators.hpp"
 #include "run/forces.hpp"
+#include "run/fused_step.hpp"
 
 namespace shearcell {
 
@@ -84,9 +85,12 @@ class StepperImpl final : public Stepper {
 
   void steps(World& w, const Schedule& s, long n) override {
     const FlushSubnormals ftz;
+    const double bound = w.cfg.max_overlap_fraction * w.min_radius;
     for (long k = 0; k < n; ++k) {
-      advance_forces<false>(w, s, nullptr);
-      integ_->advance(motion(w));
+      set_rings(w, s, w.t);
+      integ_->pre(motion(w));
+      maintain_search(w);
+      if (!forces_and_advance(w, bound)) unstable(w);
       tick(w);
     }
     check_finite(w);
@@ -101,18 +105,12 @@ class StepperImpl final : public Stepper {
       integ_->pre(motion(w));
       // The search runs as in steps() (its table is what the forces read), timed apart: a
       // rebuild every ~10^3 steps and a refresh every ~20, so two clock reads each cost nothing.
-      if (w.search.needs_rebuild(w.inner, w.outer)) {
+      if (w.search.needs_rebuild(w.inner, w.outer) || w.search.needs_compaction()) {
         const auto t0 = Clock::now();
-        w.search.build(w.d, w.b, w.inner, w.outer, w.table);
-        search += Clock::now() - t0;
-      } else if (w.search.needs_compaction()) {
-        const auto t0 = Clock::now();
-        w.search.compact(w.d, w.table);
+        maintain_search(w);
         search += Clock::now() - t0;
       }
-      compute_forces<L, false>(w, nullptr);
-      integ_->post(motion(w));
-      integ_->advance(motion(w));
+      forces_and_advance(w, INFINITY);
       tick(w);
     }
     return std::chrono::duration<double>(search).count();
@@ -140,11 +138,27 @@ class StepperImpl final : public Stepper {
   void advance_forces(World& w, const Schedule& s, Recorder* rec) {
     set_rings(w, s, w.t);
     integ_->pre(motion(w));
-    if (w.search.needs_rebuild(w.inner, w.outer)) w.search.build(w.d, w.b, w.inner, w.outer, w.table);
-    else if (w.search.needs_compaction()) w.search.compact(w.d, w.table);
+    maintain_search(w);
     compute_forces<L, REC>(w, rec);
     if (w.max_delta > w.cfg.max_overlap_fraction * w.min_radius) unstable(w);
     integ_->post(motion(w));
+  }
+  static void maintain_search(World& w) {
+    if (w.search.needs_rebuild(w.inner, w.outer)) w.search.build(w.d, w.b, w.inner, w.outer, w.table);
+    else if (w.search.needs_compaction()) w.search.compact(w.d, w.table);
+  }
+  // The forces of an unrecorded step and the integrator's advance; false, the disks not
+  // advanced, when an overlap exceeds `bound`. On several threads with an integrator that
+  // can, in one parallel region (run/fused_step.hpp), with the same bits.
+  bool forces_and_advance(World& w, double bound) {
+    if (w.pairs.chunks > 1 && integ_->chunked())
+      return w.cfg.mu_bottom > 0 ? fused_step<L, true>(w, *integ_, motion(w), bound)
+                                 : fused_step<L, false>(w, *integ_, motion(w), bound);
+    compute_forces<L, false>(w, nullptr);
+    if (w.max_delta > bound) return false;
+    integ_->post(motion(w));
+    integ_->advance(motion(w));
+    return true;
   }
   static void tick(World& w) {
     ++w.step;

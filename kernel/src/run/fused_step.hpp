@@ -1,0 +1,81 @@
+// One step of a run on several threads (numerics.threads > 1) in one parallel region: the
+// disk-disk pass by chunks of the half table, the ring contacts on chunk 0's thread after its
+// pairs, then, past one barrier, the sums unpacked and the disks advanced by chunks of disks.
+//
+// Why: a step of the reference cell is ~30 us, and three fork-joins per step (pair pass,
+// unpacking, integration) with the ring contacts serial between them cost as much as the
+// second thread saved. The arithmetic is that of compute_forces and the integrator's advance
+// in the same order (chunk 0's pairs, then its rings, then chunks 1.. merged in order), so the
+// bits are those of the three-region step: they depend on the chunk count alone
+// (numerics/chunks.hpp). The search, the ring motion and the checks stay outside, serial.
+#pragma once
+#include <algorithm>
+
+#include "numerics/chunks.hpp"
+#include "numerics/integrators.hpp"
+#include "run/forces.hpp"
+
+namespace shearcell {
+
+// The largest overlap as compute_forces finds it: the chunks' in order, at least 0, then the
+// rings' (the same order, so that a NaN is treated alike).
+inline double largest(const double* maxd, int chunks) {
+  double m = maxd[0];
+  for (int c = 1; c < chunks; ++c) m = std::max(m, maxd[c]);
+  return std::max(std::max(m, 0.0), maxd[kMaxChunks]);
+}
+
+// Forces and the advance of one unrecorded step; false (and the disks not advanced) when an
+// overlap exceeds `bound`, with the forces unpacked as compute_forces leaves them.
+template <class L, bool BF>
+bool fused_step(World& w, Integrator& integ, Motion m, double bound) {
+  constexpr bool kHist = L::has_history;
+  NeighborTable& t = w.table;
+  PairScratch& s = w.pairs;
+  const ContactParams p = w.cfg.contact;
+  const double mu = w.cfg.mu_disk, dt = w.dt;
+  if (!s.disk_valid) s.pack(w.d);
+  s.disk_valid = false;
+  const PackedDisk* P = s.disk.data();
+  const std::int32_t* row = t.pass_i.data();
+  const std::int32_t* nbr = t.pass_j.data();
+  double* hist = kHist ? t.pass_hist.data() : nullptr;
+  const std::size_t ne = t.pass_j.size(), n = w.d.n;
+  const int C = s.chunks;
+  double maxd[kMaxChunks + 1] = {};  // each chunk's pairs; [kMaxChunks]: the rings
+  double vmax2[kMaxChunks] = {};
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(C)
+#endif
+  {
+    const FlushSubnormals ftz;
+#if defined(_OPENMP)
+#pragma omp for schedule(static, 1)
+#endif
+    for (int c = 0; c < C; ++c) {
+      const std::size_t k0 = chunk_begin(ne, C, c), k1 = chunk_begin(ne, C, c + 1);
+      maxd[c] = pair_pass<L>(p, mu, dt, P, s.sums(c), row + k0, nbr + k0, kHist ? hist + k0 : nullptr, k1 - k0,
+                             NoRecord{});
+      if (c == 0) maxd[kMaxChunks] = ring_pass<L, false>(w, nullptr, s.sums(0));
+    }
+    // (the implicit barrier of the loop above: every sum is complete)
+    const double worst = largest(maxd, C);
+#if defined(_OPENMP)
+#pragma omp for schedule(static, 1)
+#endif
+    for (int c = 0; c < C; ++c) {
+      const std::size_t i0 = chunk_begin(n, C, c), i1 = chunk_begin(n, C, c + 1);
+      merge_chunk_sums(s, i0, i1);
+      unpack_forces<BF>(w, s.sums(0), i0, i1);
+      if (!(worst > bound)) vmax2[c] = integ.advance_chunk(m, i0, i1);
+    }
+  }
+  w.max_delta = largest(maxd, C);
+  if (w.max_delta > bound) return false;
+  double v = vmax2[0];
+  for (int c = 1; c < C; ++c) v = vmax(v, vmax2[c]);
+  integ.finish_advance(m, v);
+  return true;
+}
+
+}  // namespace shearcell
