@@ -2,7 +2,8 @@
 """Two kernel binaries on the same bench cases, side by side: is a change no slower?
 
 Runs `shearcell bench` of binary A and binary B in alternation (A B A B ...), each pinned
-to --cpu, each preparing the same reference cell, and prints per case the minimum ns per
+to --cpu (a taskset CPU list: 0,1 for the two-threads case), each preparing the same
+reference cell, and prints per case the minimum ns per
 particle-step of each and their ratio B/A (thread CPU time; the minimum over rounds, the
 figure least disturbed by a shared machine). Build the other revision in a worktree first:
 
@@ -76,7 +77,7 @@ def main(argv=None):
     ap.add_argument("--case", default="sheared,tangential-spring")
     ap.add_argument("--rounds", type=int, default=3, help="alternations of A and B")
     ap.add_argument("--repeat", type=int, default=2, help="rounds within one bench call")
-    ap.add_argument("--cpu", type=int, default=1)
+    ap.add_argument("--cpu", default="1", help="taskset's CPU list: one CPU, or 0,1 for the two-threads case")
     ap.add_argument("--json")
     args = ap.parse_args(argv)
     names_a, names_b = case_names(args.case)
