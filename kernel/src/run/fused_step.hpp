@@ -61,7 +61,7 @@ bool fused_step(World& w, Integrator& integ, Motion m, double bound) {
     // (the implicit barrier of the loop above: every sum is complete)
     const double worst = largest(maxd, C);
 #if defined(_OPENMP)
-#pragma omp for schedule(static, 1)
+#pragma omp for schedule(static, 1) nowait  // the region's end is the barrier
 #endif
     for (int c = 0; c < C; ++c) {
       const std::size_t i0 = chunk_begin(n, C, c), i1 = chunk_begin(n, C, c + 1);
