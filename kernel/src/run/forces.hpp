@@ -38,13 +38,13 @@ inline void ring_contact(PackedForce& f, Recorder* rec, const ContactParams& p, 
 template <class L, bool REC>
 inline double wall_contacts(World& w, Recorder* rec, PackedForce* F, const Ring& ring,
                             const std::vector<std::int32_t>& list, std::vector<double>& hist, PartnerKind kind,
-                            double maxd) {
+                            double maxd, std::size_t k0, std::size_t k1) {
   constexpr bool kHist = L::has_history;
   Disks& d = w.d;
   const ContactParams& p = w.cfg.contact;
   const double mu = w.cfg.mu_wall, dt = w.dt, R = ring.radius, om = ring.omega, vr = ring.radial_speed;
   const double side = ring.inner ? -1.0 : 1.0;  // normal from the disk to the wall = side * r_hat
-  for (std::size_t k = 0; k < list.size(); ++k) {
+  for (std::size_t k = k0; k < k1; ++k) {
     const std::int32_t i = list[k];
     const double x = d.x[i], y = d.y[i], ai = d.radius[i];
     const double r = std::sqrt(x * x + y * y);
@@ -186,10 +186,20 @@ double pair_chunks(World& w, const ContactParams& p, double mu, double dt, Rec&&
   return m;
 }
 
-// The contacts with the rings: disk-bump pairs from the table and disks on the smooth rings,
-// summed into F (chunk 0's sums, after its disk-disk pairs); returns the largest overlap.
+// The entries of a list sorted by disk that belong to the disks [i0, i1).
+inline std::pair<std::size_t, std::size_t> disk_span(const std::vector<std::int32_t>& sorted, std::size_t i0,
+                                                     std::size_t i1) {
+  const auto b = std::lower_bound(sorted.begin(), sorted.end(), static_cast<std::int32_t>(i0));
+  const auto e = std::lower_bound(b, sorted.end(), static_cast<std::int32_t>(i1));
+  return {static_cast<std::size_t>(b - sorted.begin()), static_cast<std::size_t>(e - sorted.begin())};
+}
+
+// The contacts with the rings of the disks [i0, i1): disk-bump pairs from the table and disks
+// on the smooth rings, summed into F after that chunk's disk-disk pairs; returns the largest
+// overlap. On several threads each chunk of disks sums its own into its chunk's array, so that
+// a thread reads and writes the disks it advances (the ring's disks lie all round the cell).
 template <class L, bool REC>
-double ring_pass(World& w, Recorder* rec, PackedForce* __restrict F) {
+double ring_pass(World& w, Recorder* rec, PackedForce* __restrict F, std::size_t i0, std::size_t i1) {
   constexpr bool kHist = L::has_history;
   const Disks& d = w.d;
   const Bumps& b = w.b;
@@ -205,7 +215,8 @@ double ring_pass(World& w, Recorder* rec, PackedForce* __restrict F) {
   double maxd = 0;
   // Disk-bump entries are few (~0.1 per disk) and mostly touching: a plain branchy loop.
   double dummy = 0;
-  for (std::size_t k = 0; k < t.bnbr.size(); ++k) {
+  const auto [b0, b1] = disk_span(t.brow, i0, i1);
+  for (std::size_t k = b0; k < b1; ++k) {
     const std::int32_t i = t.brow[k], j = t.bnbr[k];
     const double xi = x[i], yi = y[i], ai = rad[i];
     const double dx = b.x[j] - xi, dy = b.y[j] - yi, aj = b.radius[j], sum = ai + aj;
@@ -225,9 +236,22 @@ double ring_pass(World& w, Recorder* rec, PackedForce* __restrict F) {
     maxd = std::max(maxd, delta);
   }
   if (w.cfg.walls_enabled) {
-    maxd = wall_contacts<L, REC>(w, rec, F, w.inner, t.win, t.win_hist, kInnerWall, maxd);
-    maxd = wall_contacts<L, REC>(w, rec, F, w.outer, t.wout, t.wout_hist, kOuterWall, maxd);
+    const auto [n0, n1] = disk_span(t.win, i0, i1);
+    maxd = wall_contacts<L, REC>(w, rec, F, w.inner, t.win, t.win_hist, kInnerWall, maxd, n0, n1);
+    const auto [o0, o1] = disk_span(t.wout, i0, i1);
+    maxd = wall_contacts<L, REC>(w, rec, F, w.outer, t.wout, t.wout_hist, kOuterWall, maxd, o0, o1);
   }
+  return maxd;
+}
+
+// Every chunk's ring contacts, in chunk order; the largest overlap.
+template <class L, bool REC>
+double ring_chunks(World& w, Recorder* rec) {
+  PairScratch& s = w.pairs;
+  const std::size_t n = w.d.n;
+  double maxd = 0;
+  for (int c = 0; c < s.chunks; ++c)
+    maxd = std::max(maxd, ring_pass<L, REC>(w, rec, s.sums(c), chunk_begin(n, s.chunks, c), chunk_begin(n, s.chunks, c + 1)));
   return maxd;
 }
 
@@ -246,7 +270,7 @@ void compute_forces(World& w, Recorder* rec) {
     maxd = pair_chunks<L>(w, p, mu, dt, NoRecord{});
   }
   maxd = std::max(maxd, 0.0);
-  w.max_delta = std::max(maxd, ring_pass<L, REC>(w, rec, w.pairs.sums(0)));
+  w.max_delta = std::max(maxd, ring_chunks<L, REC>(w, rec));
   // Back to the arrays the integrators read, adding the bottom friction on the way.
   if (w.cfg.mu_bottom > 0) unpack_all<true>(w);
   else unpack_all<false>(w);

@@ -1,13 +1,13 @@
 // One step of a run on several threads (numerics.threads > 1) in one parallel region: the
-// disk-disk pass by chunks of the half table, the ring contacts on chunk 0's thread after its
-// pairs, then, past one barrier, the sums unpacked and the disks advanced by chunks of disks.
+// disk-disk pass by chunks of the half table and the ring contacts of each chunk of disks,
+// then, past one barrier, the sums unpacked and the disks advanced by chunks of disks.
 //
 // Why: a step of the reference cell is ~30 us, and three fork-joins per step (pair pass,
 // unpacking, integration) with the ring contacts serial between them cost as much as the
 // second thread saved. The arithmetic is that of compute_forces and the integrator's advance
-// in the same order (chunk 0's pairs, then its rings, then chunks 1.. merged in order), so the
-// bits are those of the three-region step: they depend on the chunk count alone
-// (numerics/chunks.hpp). The search, the ring motion and the checks stay outside, serial.
+// in the same order (into each chunk's sums its pairs, then its disks' ring contacts; the
+// chunks merged in order), so the bits are those of a recorded step: they depend on the chunk
+// count alone (numerics/chunks.hpp). The search, the ring motion and the checks stay outside.
 #pragma once
 #include <algorithm>
 
@@ -17,12 +17,14 @@
 
 namespace shearcell {
 
-// The largest overlap as compute_forces finds it: the chunks' in order, at least 0, then the
-// rings' (the same order, so that a NaN is treated alike).
-inline double largest(const double* maxd, int chunks) {
+// The largest overlap as compute_forces finds it: the chunks' pairs in order, at least 0, then
+// the chunks' rings in order (the same order, so that a NaN is treated alike).
+inline double largest(const double* maxd, const double* ring, int chunks) {
   double m = maxd[0];
   for (int c = 1; c < chunks; ++c) m = std::max(m, maxd[c]);
-  return std::max(std::max(m, 0.0), maxd[kMaxChunks]);
+  double r = 0;
+  for (int c = 0; c < chunks; ++c) r = std::max(r, ring[c]);
+  return std::max(std::max(m, 0.0), r);
 }
 
 // Forces and the advance of one unrecorded step; false (and the disks not advanced) when an
@@ -42,7 +44,7 @@ bool fused_step(World& w, Integrator& integ, Motion m, double bound) {
   double* hist = kHist ? t.pass_hist.data() : nullptr;
   const std::size_t ne = t.pass_j.size(), n = w.d.n;
   const int C = s.chunks;
-  double maxd[kMaxChunks + 1] = {};  // each chunk's pairs; [kMaxChunks]: the rings
+  double maxd[kMaxChunks] = {}, ring[kMaxChunks] = {};  // each chunk's largest overlap: pairs, rings
   double vmax2[kMaxChunks] = {};
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(C)
@@ -56,10 +58,10 @@ bool fused_step(World& w, Integrator& integ, Motion m, double bound) {
       const std::size_t k0 = chunk_begin(ne, C, c), k1 = chunk_begin(ne, C, c + 1);
       maxd[c] = pair_pass<L>(p, mu, dt, P, s.sums(c), row + k0, nbr + k0, kHist ? hist + k0 : nullptr, k1 - k0,
                              NoRecord{});
-      if (c == 0) maxd[kMaxChunks] = ring_pass<L, false>(w, nullptr, s.sums(0));
+      ring[c] = ring_pass<L, false>(w, nullptr, s.sums(c), chunk_begin(n, C, c), chunk_begin(n, C, c + 1));
     }
     // (the implicit barrier of the loop above: every sum is complete)
-    const double worst = largest(maxd, C);
+    const double worst = largest(maxd, ring, C);
 #if defined(_OPENMP)
 #pragma omp for schedule(static, 1) nowait  // the region's end is the barrier
 #endif
@@ -70,7 +72,7 @@ bool fused_step(World& w, Integrator& integ, Motion m, double bound) {
       if (!(worst > bound)) vmax2[c] = integ.advance_chunk(m, i0, i1);
     }
   }
-  w.max_delta = largest(maxd, C);
+  w.max_delta = largest(maxd, ring, C);
   if (w.max_delta > bound) return false;
   double v = vmax2[0];
   for (int c = 1; c < C; ++c) v = vmax(v, vmax2[c]);
