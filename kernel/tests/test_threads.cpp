@@ -147,3 +147,25 @@ TEST(Threads, ACountOutsideOneToSixtyFourIsRefusedNamingTheKey) {
     }
   }
 }
+
+// The unrecorded step on several threads is one parallel region (run/fused_step.hpp), the
+// recorded one runs the chunks in turn through compute_forces: the same sums in the same
+// order, so a run that records every step and one that records none end bit for bit alike.
+TEST(Threads, TheOneRegionStepIsTheRecordedStep) {
+  for (int threads : {2, 3}) {
+    Simulation a(parse_config(spring_cell(threads))), b(parse_config(spring_cell(threads)));
+    a.init();
+    b.init();
+    const long n = 3000;
+    a.advance(n);
+    for (long k = 0; k < n; ++k) b.observe();
+    const Disks &da = a.world().d, &db = b.world().d;
+    ASSERT_EQ(a.world().step, b.world().step);
+    EXPECT_GT(a.world().search.builds(), 1);
+    for (std::size_t i = 0; i < da.n; ++i) {
+      ASSERT_EQ(da.x[i], db.x[i]) << threads << " threads, disk " << i;
+      ASSERT_EQ(da.vy[i], db.vy[i]) << threads << " threads, disk " << i;
+      ASSERT_EQ(da.w[i], db.w[i]) << threads << " threads, disk " << i;
+    }
+  }
+}
