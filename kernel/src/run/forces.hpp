@@ -147,40 +147,45 @@ inline void merge_chunk_sums(PairScratch& s, std::size_t i0, std::size_t i1) {
 }
 
 // The sums to the integrators' arrays: in one pass, or split by disk over the chunks' threads.
+// Chunk c of the disks: the other chunks' sums merged into chunk 0's, then to the integrators'
+// arrays.
 template <bool BF>
-inline void unpack_all(World& w) {
+inline void unpack_chunk(World& w, int c) {
   PairScratch& s = w.pairs;
   const std::size_t n = w.d.n;
-  if (s.chunks == 1) return unpack_forces<BF>(w, s.sums(0), 0, n);
-  for_chunks(s.chunks, [&](int c) {
-    const std::size_t i0 = chunk_begin(n, s.chunks, c), i1 = chunk_begin(n, s.chunks, c + 1);
-    merge_chunk_sums(s, i0, i1);
-    unpack_forces<BF>(w, s.sums(0), i0, i1);
-  });
+  const std::size_t i0 = chunk_begin(n, s.chunks, c), i1 = chunk_begin(n, s.chunks, c + 1);
+  merge_chunk_sums(s, i0, i1);
+  unpack_forces<BF>(w, s.sums(0), i0, i1);
 }
 
-// The disk-disk pass over the half table: one call, or one per chunk with a sum of its own
-// (numerics/chunks.hpp). A recording step runs the chunks in turn on this thread, so that
-// its contacts come in entry order and its forces have the same bits as an unrecorded step's.
+// The sums to the integrators' arrays: in one pass, or split by disk over the chunks' threads.
+template <bool BF>
+inline void unpack_all(World& w) {
+  for_chunks(w.pairs.chunks, [&](int c) { unpack_chunk<BF>(w, c); });
+}
+
+// Chunk c of the disk-disk pass over the half table into its own sums; its largest overlap.
 template <class L, class Rec>
-double pair_chunks(World& w, const ContactParams& p, double mu, double dt, Rec&& rec) {
+double pair_chunk(World& w, const ContactParams& p, double mu, double dt, int c, Rec&& rec) {
   constexpr bool kHist = L::has_history;
   NeighborTable& t = w.table;
   PairScratch& s = w.pairs;
-  const PackedDisk* P = s.disk.data();
-  const std::int32_t* row = t.pass_i.data();
-  const std::int32_t* nbr = t.pass_j.data();
-  double* hist = kHist ? t.pass_hist.data() : nullptr;
-  const std::size_t ne = t.pass_j.size();
-  const int C = s.chunks;
-  if (C == 1) return pair_pass<L>(p, mu, dt, P, s.sums(0), row, nbr, hist, ne, rec);
+  const std::size_t ne = t.pass_j.size(), k0 = chunk_begin(ne, s.chunks, c), k1 = chunk_begin(ne, s.chunks, c + 1);
+  return pair_pass<L>(p, mu, dt, s.disk.data(), s.sums(c), t.pass_i.data() + k0, t.pass_j.data() + k0,
+                      kHist ? t.pass_hist.data() + k0 : nullptr, k1 - k0, rec);
+}
+
+// The disk-disk pass: one chunk, or one per chunk with a sum of its own (numerics/chunks.hpp).
+// A recording step runs the chunks in turn on this thread, so that its contacts come in entry
+// order and its forces have the same bits as an unrecorded step's.
+template <class L, class Rec>
+double pair_chunks(World& w, const ContactParams& p, double mu, double dt, Rec&& rec) {
+  const int C = w.pairs.chunks;
   double maxd[kMaxChunks] = {};
-  auto chunk = [&](int c, auto&& r) {
-    const std::size_t k0 = chunk_begin(ne, C, c), k1 = chunk_begin(ne, C, c + 1);
-    maxd[c] = pair_pass<L>(p, mu, dt, P, s.sums(c), row + k0, nbr + k0, kHist ? hist + k0 : nullptr, k1 - k0, r);
-  };
-  if constexpr (std::is_same_v<std::decay_t<Rec>, NoRecord>) for_chunks(C, [&](int c) { chunk(c, NoRecord{}); });
-  else for (int c = 0; c < C; ++c) chunk(c, rec);
+  if constexpr (std::is_same_v<std::decay_t<Rec>, NoRecord>)
+    for_chunks(C, [&](int c) { maxd[c] = pair_chunk<L>(w, p, mu, dt, c, NoRecord{}); });
+  else
+    for (int c = 0; c < C; ++c) maxd[c] = pair_chunk<L>(w, p, mu, dt, c, rec);
   double m = maxd[0];
   for (int c = 1; c < C; ++c) m = std::max(m, maxd[c]);
   return m;

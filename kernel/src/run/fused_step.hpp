@@ -31,18 +31,12 @@ inline double largest(const double* maxd, const double* ring, int chunks) {
 // overlap exceeds `bound`, with the forces unpacked as compute_forces leaves them.
 template <class L, bool BF>
 bool fused_step(World& w, Integrator& integ, Motion m, double bound) {
-  constexpr bool kHist = L::has_history;
-  NeighborTable& t = w.table;
   PairScratch& s = w.pairs;
   const ContactParams p = w.cfg.contact;
   const double mu = w.cfg.mu_disk, dt = w.dt;
   if (!s.disk_valid) s.pack(w.d);
   s.disk_valid = false;
-  const PackedDisk* P = s.disk.data();
-  const std::int32_t* row = t.pass_i.data();
-  const std::int32_t* nbr = t.pass_j.data();
-  double* hist = kHist ? t.pass_hist.data() : nullptr;
-  const std::size_t ne = t.pass_j.size(), n = w.d.n;
+  const std::size_t n = w.d.n;
   const int C = s.chunks;
   double maxd[kMaxChunks] = {}, ring[kMaxChunks] = {};  // each chunk's largest overlap: pairs, rings
   double vmax2[kMaxChunks] = {};
@@ -55,9 +49,7 @@ bool fused_step(World& w, Integrator& integ, Motion m, double bound) {
 #pragma omp for schedule(static, 1)
 #endif
     for (int c = 0; c < C; ++c) {
-      const std::size_t k0 = chunk_begin(ne, C, c), k1 = chunk_begin(ne, C, c + 1);
-      maxd[c] = pair_pass<L>(p, mu, dt, P, s.sums(c), row + k0, nbr + k0, kHist ? hist + k0 : nullptr, k1 - k0,
-                             NoRecord{});
+      maxd[c] = pair_chunk<L>(w, p, mu, dt, c, NoRecord{});
       ring[c] = ring_pass<L, false>(w, nullptr, s.sums(c), chunk_begin(n, C, c), chunk_begin(n, C, c + 1));
     }
     // (the implicit barrier of the loop above: every sum is complete)
@@ -66,10 +58,8 @@ bool fused_step(World& w, Integrator& integ, Motion m, double bound) {
 #pragma omp for schedule(static, 1) nowait  // the region's end is the barrier
 #endif
     for (int c = 0; c < C; ++c) {
-      const std::size_t i0 = chunk_begin(n, C, c), i1 = chunk_begin(n, C, c + 1);
-      merge_chunk_sums(s, i0, i1);
-      unpack_forces<BF>(w, s.sums(0), i0, i1);
-      if (!(worst > bound)) vmax2[c] = integ.advance_chunk(m, i0, i1);
+      unpack_chunk<BF>(w, c);
+      if (!(worst > bound)) vmax2[c] = integ.advance_chunk(m, chunk_begin(n, C, c), chunk_begin(n, C, c + 1));
     }
   }
   w.max_delta = largest(maxd, ring, C);

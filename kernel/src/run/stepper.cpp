@@ -105,11 +105,11 @@ class StepperImpl final : public Stepper {
       integ_->pre(motion(w));
       // The search runs as in steps() (its table is what the forces read), timed apart: a
       // rebuild every ~10^3 steps and a refresh every ~20, so two clock reads each cost nothing.
-      if (w.search.needs_rebuild(w.inner, w.outer) || w.search.needs_compaction()) {
+      maintain_search(w, [&](auto&& work) {
         const auto t0 = Clock::now();
-        maintain_search(w);
+        work();
         search += Clock::now() - t0;
-      }
+      });
       forces_and_advance(w, INFINITY);
       tick(w);
     }
@@ -143,9 +143,16 @@ class StepperImpl final : public Stepper {
     if (w.max_delta > w.cfg.max_overlap_fraction * w.min_radius) unstable(w);
     integ_->post(motion(w));
   }
-  static void maintain_search(World& w) {
-    if (w.search.needs_rebuild(w.inner, w.outer)) w.search.build(w.d, w.b, w.inner, w.outer, w.table);
-    else if (w.search.needs_compaction()) w.search.compact(w.d, w.table);
+  // The table rebuilt or the near list refreshed when the displacements ask for it; `run`
+  // calls the work (the floor times it apart).
+  struct Untimed {
+    template <class F>
+    void operator()(F&& work) const { work(); }
+  };
+  template <class Run = Untimed>
+  static void maintain_search(World& w, Run&& run = Run{}) {
+    if (w.search.needs_rebuild(w.inner, w.outer)) run([&] { w.search.build(w.d, w.b, w.inner, w.outer, w.table); });
+    else if (w.search.needs_compaction()) run([&] { w.search.compact(w.d, w.table); });
   }
   // The forces of an unrecorded step and the integrator's advance; false, the disks not
   // advanced, when an overlap exceeds `bound`. On several threads with an integrator that
