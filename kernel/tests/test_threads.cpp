@@ -156,9 +156,17 @@ TEST(Threads, TheOneRegionStepIsTheRecordedStep) {
     Simulation a(parse_config(spring_cell(threads))), b(parse_config(spring_cell(threads)));
     a.init();
     b.init();
-    const long n = 3000;
+    const long n = a.total_steps();  // through compression into the shear, the rings loaded
     a.advance(n);
-    for (long k = 0; k < n; ++k) b.observe();
+    // The test means something only if the last chunk's disks touch the rings: counted.
+    const std::size_t last = chunk_begin(b.world().d.n, threads, threads - 1);
+    long last_chunk_ring_contacts = 0;
+    for (long k = 0; k < n; ++k) {
+      b.observe();
+      for (const ContactRow& r : b.last_record().rows)
+        last_chunk_ring_contacts += r.kind != kDisk && static_cast<std::size_t>(r.i) >= last;
+    }
+    EXPECT_GT(last_chunk_ring_contacts, 0) << threads << " threads";
     const Disks &da = a.world().d, &db = b.world().d;
     ASSERT_EQ(a.world().step, b.world().step);
     EXPECT_GT(a.world().search.builds(), 1);
